@@ -1,0 +1,87 @@
+//! Numerical evaluation: an `f64` interpreter over a flattened DAG.
+
+use crate::node::{ExprId, Node};
+use crate::Arena;
+
+/// A set of expressions flattened into one instruction list, for repeated evaluation.
+///
+/// Each reachable node is one instruction, in topological order, so shared subterms are
+/// evaluated once per call.
+///
+/// # Example
+///
+/// ```
+/// use controller_symbolic::{Arena, Tape};
+///
+/// let mut arena = Arena::new();
+/// let x = arena.var("x");
+/// let y = arena.var("y");
+/// let r = arena.hypot(x, y);
+/// let tape = Tape::new(&arena, &[r]);
+/// let mut env = vec![0.0; arena.symbol_count()];
+/// env[arena.as_var(x).unwrap().index()] = 3.0;
+/// env[arena.as_var(y).unwrap().index()] = 4.0;
+/// assert_eq!(tape.eval(&env), vec![5.0]);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Tape {
+    instructions: Vec<Node>,
+    outputs: Vec<usize>,
+}
+
+impl Tape {
+    /// Flattens the expressions `roots` of `arena`.
+    pub fn new(arena: &Arena, roots: &[ExprId]) -> Self {
+        let order = arena.reachable(roots);
+        let mut slot = vec![usize::MAX; order.last().map_or(0, |id| id.index() + 1)];
+        for (position, id) in order.iter().enumerate() {
+            slot[id.index()] = position;
+        }
+        let relocate = |id: &ExprId| ExprId(slot[id.index()] as u32);
+        let instructions = order
+            .iter()
+            .map(|&id| match arena.node(id) {
+                Node::Add(ops) => Node::Add(ops.iter().map(relocate).collect()),
+                Node::Mul(ops) => Node::Mul(ops.iter().map(relocate).collect()),
+                Node::Pow(base, n) => Node::Pow(relocate(base), *n),
+                Node::Call(f, a) => Node::Call(*f, relocate(a)),
+                Node::Call2(f, [a, b]) => Node::Call2(*f, [relocate(a), relocate(b)]),
+                leaf => leaf.clone(),
+            })
+            .collect();
+        let outputs = roots.iter().map(|id| slot[id.index()]).collect();
+        Tape { instructions, outputs }
+    }
+
+    /// Values of the roots, with variable `s` taking the value `env[s.index()]`.
+    ///
+    /// # Panics
+    ///
+    /// If `env` is shorter than a variable's index.
+    pub fn eval(&self, env: &[f64]) -> Vec<f64> {
+        let mut values: Vec<f64> = Vec::with_capacity(self.instructions.len());
+        for instruction in &self.instructions {
+            let value = |id: &ExprId| values[id.index()];
+            let result = match instruction {
+                Node::Const(c) => c.value(),
+                Node::Var(s) => env[s.index()],
+                Node::Add(ops) => ops.iter().map(value).sum(),
+                Node::Mul(ops) => ops.iter().map(value).product(),
+                Node::Pow(base, n) => value(base).powi(*n),
+                Node::Call(f, a) => f.apply(value(a)),
+                Node::Call2(f, [a, b]) => f.apply(value(a), value(b)),
+            };
+            values.push(result);
+        }
+        self.outputs.iter().map(|&i| values[i]).collect()
+    }
+}
+
+impl Arena {
+    /// Value of `expr` with variable `s` taking the value `env[s.index()]`.
+    ///
+    /// For repeated evaluation build a [`Tape`] once.
+    pub fn eval(&self, expr: ExprId, env: &[f64]) -> f64 {
+        Tape::new(self, &[expr]).eval(env)[0]
+    }
+}

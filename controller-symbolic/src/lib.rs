@@ -1,0 +1,45 @@
+//! A small symbolic expression engine for closed-form code generation.
+//!
+//! Expressions live in an [`Arena`] as a hash-consed DAG: structurally equal expressions
+//! are one node ([`ExprId`]), built only through canonicalising constructors (n-ary sums
+//! and products with sorted operands, constant folding, like terms and like factors
+//! collected, integer powers). On top of that:
+//!
+//! - [`Arena::diff`]: symbolic differentiation, memoised per (node, variable);
+//! - [`Arena::substitute`]: replacing a variable by an expression;
+//! - [`Tape`] and [`Arena::eval`]: an `f64` interpreter;
+//! - [`emit`]: straight-line Rust as a `proc_macro2::TokenStream`, every shared node bound
+//!   once with `let`, math calls through a caller-chosen path;
+//! - [`print`]: a readable printer, and [`OpCount`]: the operation count of emitted code;
+//! - [`parse`]: expressions from `syn::Expr`, errors spanned at the offending token.
+//!
+//! The engine knows nothing about control theory.
+//!
+//! # Example
+//!
+//! ```
+//! use controller_symbolic::{Arena, Func};
+//!
+//! let mut arena = Arena::new();
+//! let x = arena.var("x");
+//! let tan_x = arena.call(Func::Tan, x);
+//! let symbol = arena.as_var(x).unwrap();
+//! let derivative = arena.diff(tan_x, symbol);
+//! assert_eq!(arena.print(derivative), "1 + tan(x)^2");
+//! ```
+
+mod arena;
+mod build;
+mod diff;
+mod eval;
+pub mod func;
+mod identities;
+mod node;
+pub mod parse;
+mod subst;
+
+pub use arena::Arena;
+pub use eval::Tape;
+pub use func::{Func, Func2};
+pub use node::{ExprId, Node, Real, Symbol};
+pub use parse::{parse_expr, Scope};
