@@ -30,15 +30,23 @@
 
 mod arena;
 mod build;
+mod count;
 mod diff;
+pub mod emit;
 mod eval;
+mod form;
 pub mod func;
 mod identities;
 mod node;
 pub mod parse;
+mod print;
+mod render;
+mod schedule;
 mod subst;
 
 pub use arena::Arena;
+pub use count::OpCount;
+pub use emit::{emit, Emitted, MathPath};
 pub use eval::Tape;
 pub use func::{Func, Func2};
 pub use node::{ExprId, Node, Real, Symbol};

@@ -1,0 +1,142 @@
+//! Operation counts of emitted code.
+
+use std::fmt;
+use std::ops::Add;
+
+use crate::form::Precedence;
+use crate::node::ExprId;
+use crate::render::{BinaryOp, Target, Walker};
+use crate::schedule::{Binding, Schedule};
+use crate::Arena;
+
+/// The floating-point operations of the code [`emit`](crate::emit()) writes for some
+/// expressions, each shared node counted once.
+///
+/// # Example
+///
+/// ```
+/// use controller_symbolic::{Arena, Func, OpCount};
+///
+/// let mut arena = Arena::new();
+/// let x = arena.var("x");
+/// let sin_x = arena.call(Func::Sin, x);
+/// let sin2 = arena.pow(sin_x, 2);
+/// let root = arena.add(sin_x, sin2); // t0 = sin(x); t0 + t0 * t0
+/// let count = OpCount::of(&arena, &[root]);
+/// assert_eq!((count.add, count.mul, count.calls), (1, 1, 1));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct OpCount {
+    /// Additions and subtractions.
+    pub add: usize,
+    /// Multiplications.
+    pub mul: usize,
+    /// Divisions.
+    pub div: usize,
+    /// Negations.
+    pub neg: usize,
+    /// Calls into the math module (including `powi`).
+    pub calls: usize,
+}
+
+impl OpCount {
+    /// The count for the code emitted for `roots`.
+    pub fn of(arena: &Arena, roots: &[ExprId]) -> OpCount {
+        let schedule = Schedule::new(arena, roots, Binding::Shared);
+        let mut walker = Walker { arena, schedule: &schedule, target: Counter };
+        let bound: OpCount = schedule.bound_nodes().map(|id| walker.definition(id)).fold(OpCount::default(), Add::add);
+        roots
+            .iter()
+            .map(|&root| walker.reference(root, Precedence::Sum))
+            .fold(bound, Add::add)
+    }
+
+    /// All operations together.
+    pub fn total(&self) -> usize {
+        self.add + self.mul + self.div + self.neg + self.calls
+    }
+}
+
+impl Add for OpCount {
+    type Output = OpCount;
+
+    fn add(self, other: OpCount) -> OpCount {
+        OpCount {
+            add: self.add + other.add,
+            mul: self.mul + other.mul,
+            div: self.div + other.div,
+            neg: self.neg + other.neg,
+            calls: self.calls + other.calls,
+        }
+    }
+}
+
+impl fmt::Display for OpCount {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} ops ({} add, {} mul, {} div, {} neg, {} calls)",
+            self.total(),
+            self.add,
+            self.mul,
+            self.div,
+            self.neg,
+            self.calls
+        )
+    }
+}
+
+/// Counts instead of writing.
+struct Counter;
+
+impl Counter {
+    fn one(op: BinaryOp) -> OpCount {
+        let mut count = OpCount::default();
+        match op {
+            BinaryOp::Add | BinaryOp::Sub => count.add = 1,
+            BinaryOp::Mul => count.mul = 1,
+            BinaryOp::Div => count.div = 1,
+        }
+        count
+    }
+}
+
+impl Target for Counter {
+    type Out = OpCount;
+
+    fn named(&mut self, _: &Arena, _: ExprId) -> OpCount {
+        OpCount::default()
+    }
+
+    fn number(&mut self, _: f64) -> OpCount {
+        OpCount::default()
+    }
+
+    fn binary(&mut self, lhs: OpCount, op: BinaryOp, rhs: OpCount) -> OpCount {
+        lhs + rhs + Counter::one(op)
+    }
+
+    fn neg(&mut self, operand: OpCount) -> OpCount {
+        operand + OpCount { neg: 1, ..OpCount::default() }
+    }
+
+    fn call(&mut self, _: &'static str, args: Vec<OpCount>) -> OpCount {
+        args.into_iter().fold(OpCount { calls: 1, ..OpCount::default() }, Add::add)
+    }
+
+    fn power(&mut self, base: OpCount, _: u32) -> OpCount {
+        base + OpCount { calls: 1, ..OpCount::default() }
+    }
+
+    fn power_base_context(&self) -> Precedence {
+        Precedence::Sum
+    }
+
+    fn repeats_small_powers(&self) -> bool {
+        true
+    }
+
+    fn parenthesize(&mut self, inner: OpCount) -> OpCount {
+        inner
+    }
+}

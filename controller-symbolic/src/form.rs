@@ -1,0 +1,176 @@
+//! One node written as an operator tree over its children: the shared shape behind the
+//! emitter, the printer and the operation count, so all three agree.
+
+use crate::func::Func;
+use crate::node::{ExprId, Node};
+use crate::schedule::{is_leaf, Schedule};
+use crate::Arena;
+
+/// A node in written form.
+#[derive(Clone, Debug)]
+pub(crate) enum Form {
+    /// A child: its name if bound or a leaf, else its own form.
+    Ref(ExprId),
+    /// A non-negative number.
+    Number(f64),
+    /// `± t₁ ± t₂ …`, each term with its sign (`true` for minus).
+    Sum(Vec<(bool, Form)>),
+    /// `(n₁ ⋯ nₖ) / (d₁ ⋯ dₗ)`; an empty numerator is `1`.
+    Product(Vec<Form>, Vec<Form>),
+    /// `−a`.
+    Neg(Box<Form>),
+    /// `f(a, …)` through the math module.
+    Call(&'static str, Vec<Form>),
+    /// `aⁿ` for `n ≥ 2`.
+    Power(Box<Form>, u32),
+}
+
+/// Whether `bⁿ` is written as repeated multiplication rather than a `powi` call.
+pub(crate) fn is_small_power(n: u32) -> bool {
+    n <= 3
+}
+
+/// Operator precedence in the written form, loosest first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) enum Precedence {
+    Sum,
+    Product,
+    Unary,
+    Atom,
+}
+
+impl Form {
+    /// How tightly the form binds when written; `repeats_small_powers` tells whether `b²`
+    /// is written `b * b` (a product) or with a power notation (an atom).
+    pub(crate) fn precedence(&self, repeats_small_powers: bool) -> Precedence {
+        match self {
+            Form::Sum(terms) if terms.len() > 1 || terms.first().is_some_and(|t| t.0) => {
+                Precedence::Sum
+            }
+            Form::Sum(terms) => terms[0].1.precedence(repeats_small_powers),
+            Form::Product(num, den) if num.len() + den.len() > 1 || !den.is_empty() => {
+                Precedence::Product
+            }
+            Form::Product(num, _) => num[0].precedence(repeats_small_powers),
+            Form::Power(_, n) if repeats_small_powers && is_small_power(*n) => Precedence::Product,
+            Form::Neg(_) => Precedence::Unary,
+            Form::Ref(_) | Form::Number(_) | Form::Call(..) | Form::Power(..) => Precedence::Atom,
+        }
+    }
+}
+
+/// The written form of the compound node `id`.
+pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId) -> Form {
+    match arena.node(id) {
+        Node::Const(c) if c.value() < 0.0 => Form::Neg(Box::new(Form::Number(-c.value()))),
+        Node::Const(c) => Form::Number(c.value()),
+        Node::Var(_) => Form::Ref(id),
+        Node::Add(terms) => lower_sum(arena, schedule, terms),
+        Node::Mul(factors) => {
+            let (coefficient, rest) = split_coefficient(arena, factors);
+            let product = lower_product(arena, schedule, coefficient.abs(), rest);
+            if coefficient < 0.0 {
+                Form::Neg(Box::new(product))
+            } else {
+                product
+            }
+        }
+        &Node::Pow(base, n) => power(base, n),
+        &Node::Call(f, a) => lower_call(f, a),
+        Node::Call2(f, [a, b]) => Form::Call(f.name(), vec![Form::Ref(*a), Form::Ref(*b)]),
+    }
+}
+
+/// A sum, with negative terms written as subtractions and a positive term first.
+fn lower_sum(arena: &Arena, schedule: &Schedule, terms: &[ExprId]) -> Form {
+    let mut signed: Vec<(bool, Form)> = terms
+        .iter()
+        .map(|&term| signed_term(arena, schedule, term))
+        .collect();
+    if let Some(first_positive) = signed.iter().position(|(minus, _)| !minus) {
+        let term = signed.remove(first_positive);
+        signed.insert(0, term);
+    }
+    Form::Sum(signed)
+}
+
+/// A term of a sum as (is it subtracted, its magnitude).
+fn signed_term(arena: &Arena, schedule: &Schedule, term: ExprId) -> (bool, Form) {
+    if schedule.is_bound(term) {
+        return (false, Form::Ref(term));
+    }
+    match arena.node(term) {
+        Node::Const(c) if c.value() < 0.0 => (true, Form::Number(-c.value())),
+        Node::Mul(factors) => {
+            let (coefficient, rest) = split_coefficient(arena, factors);
+            if coefficient < 0.0 {
+                (true, lower_product(arena, schedule, -coefficient, rest))
+            } else {
+                (false, Form::Ref(term))
+            }
+        }
+        _ => (false, Form::Ref(term)),
+    }
+}
+
+fn split_coefficient<'a>(arena: &Arena, factors: &'a [ExprId]) -> (f64, &'a [ExprId]) {
+    match arena.as_constant(factors[0]) {
+        Some(c) => (c, &factors[1..]),
+        None => (1.0, factors),
+    }
+}
+
+/// `c · f₁ ⋯ fₙ` for `c > 0`, with negative powers moved to a denominator.
+fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId]) -> Form {
+    let mut numerator = Vec::new();
+    let mut denominator = Vec::new();
+    if c != 1.0 {
+        numerator.push(Form::Number(c));
+    }
+    for &factor in factors {
+        match arena.node(factor) {
+            &Node::Pow(base, n) if n < 0 && !schedule.is_bound(factor) => {
+                denominator.push(positive_power(base, n.unsigned_abs()));
+            }
+            &Node::Pow(base, n) if !schedule.is_bound(factor) => {
+                numerator.push(positive_power(base, n.unsigned_abs()));
+            }
+            _ => numerator.push(Form::Ref(factor)),
+        }
+    }
+    Form::Product(numerator, denominator)
+}
+
+fn power(base: ExprId, n: i32) -> Form {
+    let magnitude = positive_power(base, n.unsigned_abs());
+    if n < 0 {
+        Form::Product(Vec::new(), vec![magnitude])
+    } else {
+        magnitude
+    }
+}
+
+fn positive_power(base: ExprId, n: u32) -> Form {
+    if n == 1 {
+        Form::Ref(base)
+    } else {
+        Form::Power(Box::new(Form::Ref(base)), n)
+    }
+}
+
+/// `cot`, `sec` and `csc` are written as reciprocals, so the math module needs only the
+/// functions every libm has.
+fn lower_call(f: Func, a: ExprId) -> Form {
+    let reciprocal_of = match f {
+        Func::Cot => "tan",
+        Func::Sec => "cos",
+        Func::Csc => "sin",
+        _ => return Form::Call(f.name(), vec![Form::Ref(a)]),
+    };
+    Form::Product(Vec::new(), vec![Form::Call(reciprocal_of, vec![Form::Ref(a)])])
+}
+
+/// Whether `id` is written by name (a bound node or a leaf) rather than in full.
+pub(crate) fn is_named(arena: &Arena, schedule: &Schedule, id: ExprId) -> bool {
+    schedule.is_bound(id) || is_leaf(arena.node(id))
+}
