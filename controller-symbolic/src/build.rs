@@ -173,9 +173,7 @@ impl Arena {
                 return self.sum(scaled);
             }
         }
-        // A power of a product is distributed, so factors are never products; but one can
-        // be a constant left unfolded (`0⁻¹`): keep the coefficient first regardless.
-        operands.sort_unstable();
+        // Operands arrive ordered by base, which is canonical; the coefficient goes first.
         if coefficient != 1.0 {
             operands.insert(0, self.constant(coefficient));
         }

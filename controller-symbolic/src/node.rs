@@ -73,7 +73,7 @@ pub enum Node {
     Var(Symbol),
     /// `a₁ + a₂ + … + aₙ`, operands sorted.
     Add(Box<[ExprId]>),
-    /// `a₁ · a₂ · … · aₙ`, operands sorted.
+    /// `a₁ · a₂ · … · aₙ`, operands sorted by base (the `b` of `bⁿ`).
     Mul(Box<[ExprId]>),
     /// `aⁿ` for an integer `n ∉ {0, 1}`.
     Pow(ExprId, i32),
