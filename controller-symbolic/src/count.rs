@@ -43,8 +43,15 @@ impl OpCount {
     /// The count for the code emitted for `roots`.
     pub fn of(arena: &Arena, roots: &[ExprId]) -> OpCount {
         let schedule = Schedule::new(arena, roots, Binding::Shared);
-        let mut walker = Walker { arena, schedule: &schedule, target: Counter };
-        let bound: OpCount = schedule.bound_nodes().map(|id| walker.definition(id)).fold(OpCount::default(), Add::add);
+        let mut walker = Walker {
+            arena,
+            schedule: &schedule,
+            target: Counter,
+        };
+        let bound: OpCount = schedule
+            .bound_nodes()
+            .map(|id| walker.definition(id))
+            .fold(OpCount::default(), Add::add);
         roots
             .iter()
             .map(|&root| walker.reference(root, Precedence::Sum))
@@ -117,15 +124,32 @@ impl Target for Counter {
     }
 
     fn neg(&mut self, operand: OpCount) -> OpCount {
-        operand + OpCount { neg: 1, ..OpCount::default() }
+        operand
+            + OpCount {
+                neg: 1,
+                ..OpCount::default()
+            }
     }
 
     fn call(&mut self, _: &'static str, args: Vec<OpCount>) -> OpCount {
-        args.into_iter().fold(OpCount { calls: 1, ..OpCount::default() }, Add::add)
+        args.into_iter().fold(
+            OpCount {
+                calls: 1,
+                ..OpCount::default()
+            },
+            Add::add,
+        )
     }
 
     fn power(&mut self, base: OpCount, _: u32) -> OpCount {
-        base + OpCount { calls: 1, ..OpCount::default() }
+        base + OpCount {
+            calls: 1,
+            ..OpCount::default()
+        }
+    }
+
+    fn reciprocal_trig(&self) -> bool {
+        true
     }
 
     fn power_base_context(&self) -> Precedence {

@@ -73,7 +73,10 @@ pub fn emit(arena: &Arena, roots: &[ExprId], math: &MathPath) -> Emitted {
     let mut walker = Walker {
         arena,
         schedule: &schedule,
-        target: Tokens { math, names: vec![None; arena.len()] },
+        target: Tokens {
+            math,
+            names: vec![None; arena.len()],
+        },
     };
     let mut bindings = Vec::new();
     for (k, id) in schedule.bound_nodes().enumerate() {
@@ -82,8 +85,15 @@ pub fn emit(arena: &Arena, roots: &[ExprId], math: &MathPath) -> Emitted {
         bindings.push(quote!(let #name: f64 = #value;));
         walker.target.names[id.index()] = Some(name);
     }
-    let outputs = roots.iter().map(|&root| walker.reference(root, Precedence::Sum)).collect();
-    Emitted { bindings, outputs, count: OpCount::of(arena, roots) }
+    let outputs = roots
+        .iter()
+        .map(|&root| walker.reference(root, Precedence::Sum))
+        .collect();
+    Emitted {
+        bindings,
+        outputs,
+        count: OpCount::of(arena, roots),
+    }
 }
 
 /// Writes Rust tokens.
@@ -101,17 +111,13 @@ impl Target for Tokens<'_> {
         }
         match arena.node(id) {
             Node::Var(symbol) => variable(arena, *symbol),
-            Node::Const(c) if c.value() < 0.0 => {
-                let magnitude = Literal::f64_unsuffixed(-c.value());
-                quote!(-#magnitude)
-            }
-            Node::Const(c) => Literal::f64_unsuffixed(c.value()).into_token_stream(),
+            Node::Const(c) => literal(c.value()),
             _ => unreachable!("bound node {id:?} emitted before its binding"),
         }
     }
 
     fn number(&mut self, value: f64) -> TokenStream {
-        Literal::f64_unsuffixed(value).into_token_stream()
+        literal(value)
     }
 
     fn binary(&mut self, lhs: TokenStream, op: BinaryOp, rhs: TokenStream) -> TokenStream {
@@ -139,6 +145,10 @@ impl Target for Tokens<'_> {
         quote!(#path::powi(#base, #n))
     }
 
+    fn reciprocal_trig(&self) -> bool {
+        true
+    }
+
     fn power_base_context(&self) -> Precedence {
         Precedence::Sum
     }
@@ -154,4 +164,14 @@ impl Target for Tokens<'_> {
 
 fn variable(arena: &Arena, symbol: Symbol) -> TokenStream {
     Ident::new(arena.name(symbol), Span::call_site()).into_token_stream()
+}
+
+/// A float literal; a negative one as `-magnitude`, which the compiler folds.
+fn literal(value: f64) -> TokenStream {
+    let magnitude = Literal::f64_unsuffixed(value.abs());
+    if value < 0.0 {
+        quote!(-#magnitude)
+    } else {
+        magnitude.into_token_stream()
+    }
 }

@@ -59,8 +59,9 @@ impl Form {
     }
 }
 
-/// The written form of the compound node `id`.
-pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId) -> Form {
+/// The written form of the compound node `id`; `reciprocal_trig` writes `cot`, `sec` and
+/// `csc` as `1 / tan`, `1 / cos` and `1 / sin`.
+pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId, reciprocal_trig: bool) -> Form {
     match arena.node(id) {
         Node::Const(c) if c.value() < 0.0 => Form::Neg(Box::new(Form::Number(-c.value()))),
         Node::Const(c) => Form::Number(c.value()),
@@ -76,7 +77,8 @@ pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId) -> Form {
             }
         }
         &Node::Pow(base, n) => power(base, n),
-        &Node::Call(f, a) => lower_call(f, a),
+        &Node::Call(f, a) if reciprocal_trig => lower_call(f, a),
+        &Node::Call(f, a) => Form::Call(f.name(), vec![Form::Ref(a)]),
         Node::Call2(f, [a, b]) => Form::Call(f.name(), vec![Form::Ref(*a), Form::Ref(*b)]),
     }
 }
@@ -167,7 +169,10 @@ fn lower_call(f: Func, a: ExprId) -> Form {
         Func::Csc => "sin",
         _ => return Form::Call(f.name(), vec![Form::Ref(a)]),
     };
-    Form::Product(Vec::new(), vec![Form::Call(reciprocal_of, vec![Form::Ref(a)])])
+    Form::Product(
+        Vec::new(),
+        vec![Form::Call(reciprocal_of, vec![Form::Ref(a)])],
+    )
 }
 
 /// Whether `id` is written by name (a bound node or a leaf) rather than in full.

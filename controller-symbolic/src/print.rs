@@ -26,7 +26,11 @@ impl Arena {
     /// ```
     pub fn print(&self, expr: ExprId) -> String {
         let schedule = Schedule::new(self, &[expr], Binding::Inline);
-        let mut walker = Walker { arena: self, schedule: &schedule, target: Text { names: Vec::new() } };
+        let mut walker = Walker {
+            arena: self,
+            schedule: &schedule,
+            target: Text { names: Vec::new() },
+        };
         walker.reference(expr, Precedence::Sum)
     }
 
@@ -49,7 +53,11 @@ impl Arena {
         let roots: Vec<ExprId> = outputs.iter().map(|&(_, id)| id).collect();
         let schedule = Schedule::new(self, &roots, Binding::Shared);
         let names = vec![None; self.len()];
-        let mut walker = Walker { arena: self, schedule: &schedule, target: Text { names } };
+        let mut walker = Walker {
+            arena: self,
+            schedule: &schedule,
+            target: Text { names },
+        };
         let mut listing = String::new();
         for (k, id) in schedule.bound_nodes().enumerate() {
             let value = walker.definition(id);
@@ -107,6 +115,10 @@ impl Target for Text {
 
     fn power(&mut self, base: String, n: u32) -> String {
         format!("{base}^{n}")
+    }
+
+    fn reciprocal_trig(&self) -> bool {
+        false
     }
 
     fn power_base_context(&self) -> Precedence {

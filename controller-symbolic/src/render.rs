@@ -19,13 +19,15 @@ pub(crate) trait Target {
     type Out;
     /// A variable, a constant or a bound node, by name.
     fn named(&mut self, arena: &Arena, id: ExprId) -> Self::Out;
-    /// A non-negative number.
+    /// A number; a negative one is a literal the compiler folds, not a negation.
     fn number(&mut self, value: f64) -> Self::Out;
     fn binary(&mut self, lhs: Self::Out, op: BinaryOp, rhs: Self::Out) -> Self::Out;
     fn neg(&mut self, operand: Self::Out) -> Self::Out;
     fn call(&mut self, name: &'static str, args: Vec<Self::Out>) -> Self::Out;
     /// `baseⁿ` for `n > 3`, or for every `n ≥ 2` where the target has a power notation.
     fn power(&mut self, base: Self::Out, n: u32) -> Self::Out;
+    /// Whether `cot`, `sec` and `csc` are written as reciprocals of `tan`, `cos`, `sin`.
+    fn reciprocal_trig(&self) -> bool;
     /// How tightly the base of [`Target::power`] must bind.
     fn power_base_context(&self) -> Precedence;
     /// Whether `b²` and `b³` are written as repeated products.
@@ -43,7 +45,7 @@ pub(crate) struct Walker<'a, T> {
 impl<T: Target> Walker<'_, T> {
     /// The full definition of `id`, ignoring whether it is bound itself.
     pub(crate) fn definition(&mut self, id: ExprId) -> T::Out {
-        let form = lower(self.arena, self.schedule, id);
+        let form = lower(self.arena, self.schedule, id, self.target.reciprocal_trig());
         self.form(&form, Precedence::Sum)
     }
 
@@ -52,7 +54,7 @@ impl<T: Target> Walker<'_, T> {
         if is_named(self.arena, self.schedule, id) {
             return self.target.named(self.arena, id);
         }
-        let form = lower(self.arena, self.schedule, id);
+        let form = lower(self.arena, self.schedule, id, self.target.reciprocal_trig());
         self.form(&form, context)
     }
 
@@ -75,10 +77,13 @@ impl<T: Target> Walker<'_, T> {
             Form::Number(value) => self.target.number(*value),
             Form::Sum(terms) => self.sum(terms),
             Form::Product(numerator, denominator) => self.quotient(numerator, denominator),
-            Form::Neg(inner) => {
-                let inner = self.form(inner, Precedence::Unary);
-                self.target.neg(inner)
-            }
+            Form::Neg(inner) => match **inner {
+                Form::Number(value) => self.target.number(-value),
+                _ => {
+                    let inner = self.form(inner, Precedence::Unary);
+                    self.target.neg(inner)
+                }
+            },
             Form::Call(name, args) => {
                 let args = args.iter().map(|a| self.form(a, Precedence::Sum)).collect();
                 self.target.call(name, args)
@@ -89,7 +94,9 @@ impl<T: Target> Walker<'_, T> {
 
     fn sum(&mut self, terms: &[(bool, Form)]) -> T::Out {
         let (first_minus, first) = &terms[0];
-        let mut out = if *first_minus {
+        let mut out = if let (true, Form::Number(value)) = (first_minus, first) {
+            self.target.number(-value)
+        } else if *first_minus {
             let magnitude = self.form(first, Precedence::Unary);
             self.target.neg(magnitude)
         } else {
