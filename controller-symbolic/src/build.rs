@@ -169,7 +169,8 @@ impl Arena {
         }
         if operands.len() == 1 {
             if let Node::Add(terms) = self.node(operands[0]).clone() {
-                let scaled: Vec<ExprId> = terms.iter().map(|&t| self.scale(coefficient, t)).collect();
+                let scaled: Vec<ExprId> =
+                    terms.iter().map(|&t| self.scale(coefficient, t)).collect();
                 return self.sum(scaled);
             }
         }
@@ -194,7 +195,9 @@ impl Arena {
                     return self.constant(value);
                 }
             }
-            Node::Pow(inner, m) => return self.pow(inner, m.checked_mul(n).expect("exponent overflow")),
+            Node::Pow(inner, m) => {
+                return self.pow(inner, m.checked_mul(n).expect("exponent overflow"))
+            }
             Node::Mul(factors) => {
                 let powered: Vec<ExprId> = factors.iter().map(|&f| self.pow(f, n)).collect();
                 return self.product(powered);

@@ -67,7 +67,11 @@ impl Arena {
             if self.as_constant(derivative) == Some(0.0) {
                 continue;
             }
-            let others = factors.iter().enumerate().filter(|&(j, _)| j != i).map(|(_, &f)| f);
+            let others = factors
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, &f)| f);
             let rest = self.product(others);
             terms.push(self.mul(rest, derivative));
         }

@@ -50,7 +50,10 @@ impl Tape {
             })
             .collect();
         let outputs = roots.iter().map(|id| slot[id.index()]).collect();
-        Tape { instructions, outputs }
+        Tape {
+            instructions,
+            outputs,
+        }
     }
 
     /// Values of the roots, with variable `s` taking the value `env[s.index()]`.

@@ -47,7 +47,10 @@ impl Arena {
         }
         let result = match node {
             Node::Const(_) => expr,
-            Node::Var(s) => pairs.iter().find(|(v, _)| *v == s).map_or(expr, |&(_, r)| r),
+            Node::Var(s) => pairs
+                .iter()
+                .find(|(v, _)| *v == s)
+                .map_or(expr, |&(_, r)| r),
             Node::Add(_) => self.sum(children),
             Node::Mul(_) => self.product(children),
             Node::Pow(_, n) => self.pow(children[0], n),

@@ -130,7 +130,13 @@ fn inverse_functions_cancel() {
         (Func::Ln, Func::Exp),
     ] {
         let inside = a.call(inner, x);
-        assert_eq!(a.call(outer, inside), x, "{}({}(x))", outer.name(), inner.name());
+        assert_eq!(
+            a.call(outer, inside),
+            x,
+            "{}({}(x))",
+            outer.name(),
+            inner.name()
+        );
     }
 }
 

@@ -218,7 +218,13 @@ fn smooth_tree() -> impl Strategy<Value = Tree> {
         (-3.0..3.0f64).prop_map(Tree::Number),
     ];
     leaf.prop_recursive(4, 24, 2, |inner| {
-        let smooth = prop::sample::select(vec![Func::Sin, Func::Cos, Func::Atan, Func::Tanh, Func::Asinh]);
+        let smooth = prop::sample::select(vec![
+            Func::Sin,
+            Func::Cos,
+            Func::Atan,
+            Func::Tanh,
+            Func::Asinh,
+        ]);
         prop_oneof![
             (inner.clone(), inner.clone()).prop_map(|(a, b)| Tree::Add(a.into(), b.into())),
             (inner.clone(), inner.clone()).prop_map(|(a, b)| Tree::Sub(a.into(), b.into())),

@@ -30,7 +30,12 @@ fn a_repeated_subterm_is_bound_exactly_once() {
     let text = code(&emitted);
     assert_eq!(text.matches("x + y").count(), 1, "{text}");
     assert_eq!(emitted.bindings.len(), 1, "{text}");
-    assert!(emitted.bindings[0].to_string().starts_with("let t0 : f64 = x + y"), "{text}");
+    assert!(
+        emitted.bindings[0]
+            .to_string()
+            .starts_with("let t0 : f64 = x + y"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -38,7 +43,10 @@ fn the_listing_shows_the_same_binding() {
     let mut arena = Arena::new();
     let (root, _) = repeated_sum(&mut arena);
     let listing = arena.print_listing(&[("f", root)]);
-    assert_eq!(listing, "t0 = x + y\nf = sin(t0) * cos(t0) + t0^2 + 1 / t0\n");
+    assert_eq!(
+        listing,
+        "t0 = x + y\nf = sin(t0) * cos(t0) + t0^2 + 1 / t0\n"
+    );
 }
 
 #[test]
@@ -113,7 +121,12 @@ fn the_operation_count_is_that_of_the_emitted_tokens() {
     let mut counts = [0; 4];
     count_tokens(emitted.block(), "m", &mut counts);
     let c = emitted.count;
-    assert_eq!([c.add + c.neg, c.mul, c.div, c.calls], counts, "{}", code(&emitted));
+    assert_eq!(
+        [c.add + c.neg, c.mul, c.div, c.calls],
+        counts,
+        "{}",
+        code(&emitted)
+    );
 }
 
 /// Parses emitted code back (math through `f64::…`) and evaluates it with the engine.
@@ -124,8 +137,12 @@ fn evaluate_emitted(emitted: &Emitted, names: &[&str], point: &[f64]) -> Vec<f64
         let syn::Stmt::Local(local) = syn::parse2(binding.clone()).expect("a let statement") else {
             panic!("not a let: {binding}");
         };
-        let syn::Pat::Type(typed) = &local.pat else { panic!("untyped let: {binding}") };
-        let syn::Pat::Ident(name) = &*typed.pat else { panic!("let of a pattern: {binding}") };
+        let syn::Pat::Type(typed) = &local.pat else {
+            panic!("untyped let: {binding}")
+        };
+        let syn::Pat::Ident(name) = &*typed.pat else {
+            panic!("let of a pattern: {binding}")
+        };
         let init = &local.init.as_ref().expect("an initialiser").expr;
         let value = parse_expr(&mut arena, &scope, init).expect("emitted code parses back");
         scope.bind(name.ident.to_string(), value);
@@ -165,7 +182,11 @@ fn emitted_code_computes_what_the_dag_computes() {
         let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
         let via_code = evaluate_emitted(&emitted, &["x", "y"], &point);
         for (a, b) in direct.iter().zip(&via_code) {
-            assert!((a - b).abs() <= 1e-12 * a.abs().max(1.0), "{a} vs {b}: {}", code(&emitted));
+            assert!(
+                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
+                "{a} vs {b}: {}",
+                code(&emitted)
+            );
         }
     }
 }
