@@ -53,18 +53,8 @@ forward! {
     cbrt => cbrt;
     /// Absolute value.
     abs => abs;
-}
-
-/// Sign of `x`: `−1`, `0` or `1` (zero maps to zero, unlike `f64::signum`).
-#[inline]
-pub fn signum(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        x
-    }
+    /// `1` for `x ≥ +0`, `−1` for `x ≤ −0` (Rust's `f64::signum`).
+    signum => signum;
 }
 
 /// `atan2(y, x)`: the angle of the point `(x, y)`, in `(−π, π]`.

@@ -85,12 +85,7 @@ impl Arena {
     }
 
     /// The constant `value`.
-    ///
-    /// # Panics
-    ///
-    /// If `value` is not finite: the DAG holds finite constants only.
     pub fn constant(&mut self, value: f64) -> ExprId {
-        assert!(value.is_finite(), "non-finite constant {value}");
         self.intern(Node::Const(Real::new(value)))
     }
 

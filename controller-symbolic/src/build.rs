@@ -130,8 +130,7 @@ impl Arena {
         let mut operands = Vec::with_capacity(powers.len() + 1);
         for (base, exponent) in powers {
             if exponent != 0 {
-                let exponent = i32::try_from(exponent).expect("exponent overflow");
-                operands.push(self.pow(base, exponent));
+                operands.push(self.integer_power(base, exponent));
             }
         }
         self.finish_product(coefficient, operands)
@@ -181,6 +180,17 @@ impl Arena {
         self.intern(Node::Mul(operands.into()))
     }
 
+    /// `baseⁿ`, as `powf` where `n` does not fit an `i32` (exact below 2⁵³).
+    fn integer_power(&mut self, base: ExprId, n: i64) -> ExprId {
+        match i32::try_from(n) {
+            Ok(n) => self.pow(base, n),
+            Err(_) => {
+                let exponent = self.constant(n as f64);
+                self.intern(Node::Call2(Func2::Powf, [base, exponent]))
+            }
+        }
+    }
+
     /// `baseⁿ` for an integer `n`.
     pub fn pow(&mut self, base: ExprId, n: i32) -> ExprId {
         match n {
@@ -195,9 +205,7 @@ impl Arena {
                     return self.constant(value);
                 }
             }
-            Node::Pow(inner, m) => {
-                return self.pow(inner, m.checked_mul(n).expect("exponent overflow"))
-            }
+            Node::Pow(inner, m) => return self.integer_power(inner, i64::from(m) * i64::from(n)),
             Node::Mul(factors) => {
                 let powered: Vec<ExprId> = factors.iter().map(|&f| self.pow(f, n)).collect();
                 return self.product(powered);

@@ -168,6 +168,17 @@ fn variable(arena: &Arena, symbol: Symbol) -> TokenStream {
 
 /// A float literal; a negative one as `-magnitude`, which the compiler folds.
 fn literal(value: f64) -> TokenStream {
+    if value.is_nan() {
+        return quote!(::core::f64::NAN);
+    }
+    if value.is_infinite() {
+        let infinity = quote!(::core::f64::INFINITY);
+        return if value < 0.0 {
+            quote!(-#infinity)
+        } else {
+            infinity
+        };
+    }
     let magnitude = Literal::f64_unsuffixed(value.abs());
     if value < 0.0 {
         quote!(-#magnitude)

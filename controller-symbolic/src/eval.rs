@@ -81,6 +81,34 @@ impl Tape {
 }
 
 impl Arena {
+    /// An evaluation environment: `values` by variable name, zero for the other symbols.
+    ///
+    /// # Panics
+    ///
+    /// If a name is not a symbol of the arena.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use controller_symbolic::Arena;
+    ///
+    /// let mut arena = Arena::new();
+    /// let x = arena.var("x");
+    /// let y = arena.var("y");
+    /// let product = arena.mul(x, y);
+    /// assert_eq!(arena.eval(product, &arena.env(&[("x", 2.0), ("y", 5.0)])), 10.0);
+    /// ```
+    pub fn env(&self, values: &[(&str, f64)]) -> Vec<f64> {
+        let mut env = vec![0.0; self.symbol_count()];
+        for &(name, value) in values {
+            let symbol = self
+                .find_symbol(name)
+                .unwrap_or_else(|| panic!("unknown symbol `{name}`"));
+            env[symbol.index()] = value;
+        }
+        env
+    }
+
     /// Value of `expr` with variable `s` taking the value `env[s.index()]`.
     ///
     /// For repeated evaluation build a [`Tape`] once.

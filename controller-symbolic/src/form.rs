@@ -130,11 +130,11 @@ fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId])
         numerator.push(Form::Number(c));
     }
     for &factor in factors {
-        match arena.node(factor) {
-            &Node::Pow(base, n) if n < 0 && !schedule.is_bound(factor) => {
+        match *arena.node(factor) {
+            Node::Pow(base, n) if n < 0 && !schedule.is_bound(factor) => {
                 denominator.push(positive_power(base, n.unsigned_abs()));
             }
-            &Node::Pow(base, n) if !schedule.is_bound(factor) => {
+            Node::Pow(base, n) if !schedule.is_bound(factor) => {
                 numerator.push(positive_power(base, n.unsigned_abs()));
             }
             _ => numerator.push(Form::Ref(factor)),

@@ -1,7 +1,7 @@
 //! The elementary functions the engine knows: names, values and arities.
 //!
-//! Derivative rules live in [`diff`](crate::diff); simplifying identities in
-//! [`identities`](crate::identities).
+//! Derivative rules live with differentiation ([`Arena::diff`](crate::Arena::diff)),
+//! simplifying identities with the constructors.
 
 /// A function of one argument.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -128,19 +128,8 @@ impl Func {
             Func::Sqrt => x.sqrt(),
             Func::Cbrt => x.cbrt(),
             Func::Abs => x.abs(),
-            Func::Signum => signum(x),
+            Func::Signum => x.signum(),
         }
-    }
-}
-
-/// Sign of `x`: `−1`, `0` or `1` (unlike `f64::signum`, zero maps to zero).
-pub fn signum(x: f64) -> f64 {
-    if x > 0.0 {
-        1.0
-    } else if x < 0.0 {
-        -1.0
-    } else {
-        x
     }
 }
 

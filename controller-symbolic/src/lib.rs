@@ -8,10 +8,10 @@
 //! - [`Arena::diff`]: symbolic differentiation, memoised per (node, variable);
 //! - [`Arena::substitute`]: replacing a variable by an expression;
 //! - [`Tape`] and [`Arena::eval`]: an `f64` interpreter;
-//! - [`emit`]: straight-line Rust as a `proc_macro2::TokenStream`, every shared node bound
+//! - [`emit()`]: straight-line Rust as a `proc_macro2::TokenStream`, every shared node bound
 //!   once with `let`, math calls through a caller-chosen path;
-//! - [`print`]: a readable printer, and [`OpCount`]: the operation count of emitted code;
-//! - [`parse`]: expressions from `syn::Expr`, errors spanned at the offending token.
+//! - [`Arena::print`]: a readable printer, and [`OpCount`]: the operation count of emitted code;
+//! - [`parse_expr`]: expressions from `syn::Expr`, errors spanned at the offending token.
 //!
 //! The engine knows nothing about control theory.
 //!

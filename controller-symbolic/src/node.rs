@@ -29,14 +29,21 @@ impl Symbol {
     }
 }
 
-/// A finite `f64` constant, compared and hashed by value (`-0.0` is stored as `0.0`).
+/// An `f64` constant, compared and hashed by value (`-0.0` is stored as `0.0`, every NaN
+/// as one NaN). Constants are finite unless arithmetic on finite ones overflowed.
 #[derive(Clone, Copy, Debug)]
 pub struct Real(f64);
 
 impl Real {
-    /// Wraps `value`, normalising negative zero.
+    /// Wraps `value`, normalising negative zero and NaN payloads.
     pub fn new(value: f64) -> Self {
-        Real(if value == 0.0 { 0.0 } else { value })
+        if value == 0.0 {
+            Real(0.0)
+        } else if value.is_nan() {
+            Real(f64::NAN)
+        } else {
+            Real(value)
+        }
     }
 
     /// The wrapped value.

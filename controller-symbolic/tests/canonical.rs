@@ -219,3 +219,26 @@ fn operand_order_does_not_matter() {
     let backward = a.product([z, x, y]);
     assert_eq!(forward, backward);
 }
+
+#[test]
+fn overflowing_constants_fold_to_infinity_without_panicking() {
+    let (mut a, x, _, _) = setup();
+    let big = a.constant(1e308);
+    let sum = a.add(big, big);
+    assert_eq!(a.as_constant(sum), Some(f64::INFINITY));
+    let huge = a.constant(1e300);
+    let product = a.product([huge, huge, x]);
+    assert_eq!(a.eval(product, &a.env(&[("x", 1.0)])), f64::INFINITY);
+}
+
+#[test]
+fn exponents_beyond_i32_stay_exact() {
+    let (mut a, x, _, _) = setup();
+    let large = a.pow(x, i32::MAX);
+    let squared = a.pow(large, 2);
+    let env = a.env(&[("x", -1.0)]);
+    assert_eq!(a.eval(squared, &env), 1.0);
+    let x3 = a.pow(x, 3);
+    let product = a.product([large, large, x3]);
+    assert_eq!(a.eval(product, &env), -1.0);
+}

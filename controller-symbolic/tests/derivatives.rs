@@ -167,7 +167,7 @@ enum Tree {
 
 impl Tree {
     fn build(&self, arena: &mut Arena, x: ExprId, y: ExprId) -> ExprId {
-        let mut go = |t: &Tree, arena: &mut Arena| t.build(arena, x, y);
+        let go = |t: &Tree, arena: &mut Arena| t.build(arena, x, y);
         match self {
             Tree::X => x,
             Tree::Y => y,
