@@ -242,3 +242,26 @@ fn exponents_beyond_i32_stay_exact() {
     let product = a.product([large, large, x3]);
     assert_eq!(a.eval(product, &env), -1.0);
 }
+
+#[test]
+fn substitution_rebuilds_canonically() {
+    let (mut a, x, y, z) = setup();
+    // (x + y)² − y² with x := z − y becomes z² − y²
+    let sum = a.add(x, y);
+    let square = a.pow(sum, 2);
+    let y2 = a.pow(y, 2);
+    let expr = a.sub(square, y2);
+    let z_minus_y = a.sub(z, y);
+    let substituted = a.substitute(expr, a.as_var(x).unwrap(), z_minus_y);
+    let z2 = a.pow(z, 2);
+    assert_eq!(substituted, a.sub(z2, y2));
+}
+
+#[test]
+fn simultaneous_substitution_swaps_variables() {
+    let (mut a, x, y, _) = setup();
+    let quotient = a.div(x, y);
+    let (sx, sy) = (a.as_var(x).unwrap(), a.as_var(y).unwrap());
+    let swapped = a.substitute_all(quotient, &[(sx, y), (sy, x)]);
+    assert_eq!(swapped, a.div(y, x));
+}
