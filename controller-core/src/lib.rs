@@ -1,9 +1,34 @@
 //! Runtime for generated polar-representation controllers.
 //!
-//! Code emitted by `polar_controller!` calls the [`math`] module for every elementary
-//! function, so the same generated code can target `std` or a no-std math library.
-//! Angles, gains, errors, integrators and the hybrid controller of Proposition 4 follow.
+//! `polar_controller!` emits, for each declared system, a struct that implements
+//! [`PolarSystem`]; this crate holds what that code calls and returns:
+//!
+//! - [`Gains`], [`Control`], [`Polar`], and the typed errors [`ConfigError`] and
+//!   [`ControlError`];
+//! - [`angle`]: `arg`, ⊕, ⊖ and the interval Ω with its opposite Ω′;
+//! - [`math`]: every elementary function generated code calls, so the same code can target
+//!   `std` or a no-std math library.
+//!
+//! # Example
+//!
+//! ```
+//! use controller_core::angle::{Branch, Omega};
+//! use core::f64::consts::FRAC_PI_2;
+//!
+//! let omega = Omega::new(-FRAC_PI_2, FRAC_PI_2);
+//! assert_eq!(omega.branch(2.5), Some(Branch::Opposite));
+//! ```
 
 #![cfg_attr(not(feature = "std"), no_std)]
 
+pub mod angle;
+mod control;
+mod error;
+mod gains;
 pub mod math;
+mod system;
+
+pub use control::{Control, Polar};
+pub use error::{ConfigError, ControlError};
+pub use gains::Gains;
+pub use system::PolarSystem;

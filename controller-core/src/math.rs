@@ -53,6 +53,8 @@ forward! {
     cbrt => cbrt;
     /// Absolute value.
     abs => abs;
+    /// Largest integer not above `x`.
+    floor => floor;
     /// `1` for `x ≥ +0`, `−1` for `x ≤ −0` (Rust's `f64::signum`).
     signum => signum;
 }

@@ -1,0 +1,147 @@
+//! Angles: `arg`, the wrapped sum ⊕ and difference ⊖ (eqs. 94–95), and the design
+//! interval Ω with its opposite Ω′ (eq. 24).
+
+use core::f64::consts::{PI, TAU};
+use core::fmt;
+
+use crate::math;
+
+/// `φ` wrapped into `(−π, π]`.
+///
+/// # Example
+///
+/// ```
+/// use controller_core::angle::wrap;
+/// use core::f64::consts::PI;
+///
+/// assert_eq!(wrap(-PI), PI);
+/// assert!((wrap(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+/// ```
+pub fn wrap(phi: f64) -> f64 {
+    if phi > -PI && phi <= PI {
+        return phi;
+    }
+    let wrapped = phi - TAU * math::floor((phi + PI) / TAU);
+    if wrapped <= -PI {
+        wrapped + TAU
+    } else {
+        wrapped
+    }
+}
+
+/// `arg v = atan2(v2, v1)`, the angle of the plane vector `v`, in `(−π, π]`.
+pub fn arg(v1: f64, v2: f64) -> f64 {
+    math::atan2(v2, v1)
+}
+
+/// `a ⊕ b`: the sum wrapped into `(−π, π]` (eq. 94).
+pub fn oplus(a: f64, b: f64) -> f64 {
+    wrap(a + b)
+}
+
+/// `a ⊖ b`: the difference wrapped into `(−π, π]` (eq. 95).
+pub fn ominus(a: f64, b: f64) -> f64 {
+    wrap(a - b)
+}
+
+/// Where an angle α lies relative to the design interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Branch {
+    /// α ∈ Ω: the controller drives α ⊖ β → 0.
+    Omega,
+    /// α ∈ Ω′ = (Ω ⊕ π) − Ω: the controller drives α ⊖ β → ±π.
+    Opposite,
+}
+
+/// An open interval Ω = (lo, hi) ⊂ (−π, π] of angles: the range of β = arg g*2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Omega {
+    /// Lower end, excluded.
+    pub lo: f64,
+    /// Upper end, excluded.
+    pub hi: f64,
+}
+
+impl Omega {
+    /// The interval `(lo, hi)`.
+    pub const fn new(lo: f64, hi: f64) -> Self {
+        Omega { lo, hi }
+    }
+
+    /// Whether `lo < hi` and both lie in `[−π, π]`: an open interval inside (−π, π].
+    pub fn is_valid(&self) -> bool {
+        self.lo < self.hi && self.lo >= -PI && self.hi <= PI
+    }
+
+    /// `φ ∈ Ω`.
+    pub fn contains(&self, phi: f64) -> bool {
+        self.lo < phi && phi < self.hi
+    }
+
+    /// `φ ∈ Ω′ = (Ω ⊕ π) − Ω` (eq. 24).
+    pub fn opposite_contains(&self, phi: f64) -> bool {
+        !self.contains(phi) && self.contains(oplus(phi, PI))
+    }
+
+    /// Which of Ω, Ω′ holds α, or `None` for neither (α on ∂Ω, ∂Ω′ or outside both).
+    pub fn branch(&self, alpha: f64) -> Option<Branch> {
+        if self.contains(alpha) {
+            Some(Branch::Omega)
+        } else if self.opposite_contains(alpha) {
+            Some(Branch::Opposite)
+        } else {
+            None
+        }
+    }
+}
+
+impl fmt::Display for Omega {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "({:.6}, {:.6})", self.lo, self.hi)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use core::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn wrap_lands_in_the_half_open_interval() {
+        for k in -5..=5 {
+            let phi = 0.3 + f64::from(k) * TAU;
+            assert!((wrap(phi) - 0.3).abs() < 1e-12, "{phi}");
+        }
+        assert_eq!(wrap(PI), PI);
+        assert_eq!(wrap(-PI), PI);
+        assert!((wrap(-PI - 0.1) - (PI - 0.1)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn oplus_and_ominus_wrap() {
+        assert!((oplus(3.0, 1.0) - (4.0 - TAU)).abs() < 1e-12);
+        assert!((ominus(-3.0, 1.0) - (TAU - 4.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn system_a_opposite_interval() {
+        // Ω = (−π/2, π/2) gives Ω′ = (−π, −π/2) ∪ (π/2, π]
+        let omega = Omega::new(-FRAC_PI_2, FRAC_PI_2);
+        assert_eq!(omega.branch(0.2), Some(Branch::Omega));
+        assert_eq!(omega.branch(2.0), Some(Branch::Opposite));
+        assert_eq!(omega.branch(-2.0), Some(Branch::Opposite));
+        assert_eq!(omega.branch(PI), Some(Branch::Opposite));
+        assert_eq!(omega.branch(FRAC_PI_2), None);
+    }
+
+    #[test]
+    fn system_b_opposite_interval() {
+        // Ω = (0, π/2) gives Ω′ = (−π, −π/2); the rest of the circle is in neither
+        let omega = Omega::new(0.0, FRAC_PI_2);
+        assert_eq!(omega.branch(1.0), Some(Branch::Omega));
+        assert_eq!(omega.branch(-2.0), Some(Branch::Opposite));
+        assert_eq!(omega.branch(-1.0), None);
+        assert_eq!(omega.branch(2.0), None);
+        assert_eq!(omega.branch(0.0), None);
+    }
+}

@@ -1,0 +1,23 @@
+//! Values a controller returns: the inputs and the polar coordinates of a state.
+
+/// The two inputs of the system, ẋ = g1 u1 + g2 u2.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Control {
+    /// Input along g1 (eq. 31).
+    pub u1: f64,
+    /// Input along g2 (eq. 27).
+    pub u2: f64,
+}
+
+/// The polar representation of a state (eqs. 6–11).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Polar {
+    /// ρα = ‖x*‖, the distance of (x2, x3) from the target.
+    pub rho_alpha: f64,
+    /// α = arg x*, undefined (NaN) where ρα = 0.
+    pub alpha: f64,
+    /// ρβ = ‖g*2(x)‖.
+    pub rho_beta: f64,
+    /// β = arg g*2(x).
+    pub beta: f64,
+}

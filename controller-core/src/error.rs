@@ -1,0 +1,136 @@
+//! Typed errors: a bad configuration and an infeasible state each say what is wrong.
+
+use core::fmt;
+
+use crate::angle::Omega;
+
+/// Why a controller could not be built.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ConfigError {
+    /// A gain that must be positive and finite is not.
+    Gain {
+        /// `k1`, `k2` or `c`.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// `m` must be odd (`m = 2k + 1`, so cos^m keeps the sign of cos).
+    EvenExponent {
+        /// The value given.
+        m: u32,
+    },
+    /// A component of the target ξd is NaN or infinite.
+    NonFiniteTarget {
+        /// Index of the component (0-based).
+        index: usize,
+        /// The value given.
+        value: f64,
+    },
+    /// β0 = arg g*2 at the target lies outside Ω: the law (31) needs γ(α, β0).
+    Beta0OutsideOmega {
+        /// The value of β0.
+        beta0: f64,
+        /// The design interval.
+        omega: Omega,
+    },
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConfigError::Gain { name, value } => {
+                write!(f, "gain `{name}` must be positive and finite, got {value}")
+            }
+            ConfigError::EvenExponent { m } => {
+                write!(f, "gain `m` must be odd (m = 2k + 1), got {m}")
+            }
+            ConfigError::NonFiniteTarget { index, value } => {
+                write!(f, "target component {} is not finite: {value}", index + 1)
+            }
+            ConfigError::Beta0OutsideOmega { beta0, omega } => write!(
+                f,
+                "β0 = arg g*2 at the target = {beta0:.6} lies outside Ω = {omega}: \
+                 this target is infeasible for the system"
+            ),
+        }
+    }
+}
+
+/// Why no control could be computed at a state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ControlError {
+    /// A component of the measured state ξ is NaN or infinite.
+    NonFiniteState {
+        /// Index of the component (0-based).
+        index: usize,
+        /// The value measured.
+        value: f64,
+    },
+    /// ρα = ‖x*‖ = 0: α = arg x* is undefined (the singularity of the polar
+    /// representation, eq. 7).
+    RhoAlphaZero,
+    /// β = arg g*2(x) lies outside Ω.
+    BetaOutsideOmega {
+        /// The value of β.
+        beta: f64,
+        /// The design interval.
+        omega: Omega,
+    },
+    /// α lies in neither Ω nor Ω′ (on a boundary or outside both; eq. 48).
+    AlphaOutsideDomain {
+        /// The value of α.
+        alpha: f64,
+        /// The design interval.
+        omega: Omega,
+    },
+    /// h1 g11 = 0: u1 does not act on β here (assumptions A3, A4).
+    InputGainVanishes {
+        /// The value of h1 g11.
+        h1_g11: f64,
+    },
+    /// ∂γ/∂β = 0 here (assumption A7).
+    GammaDbetaVanishes,
+    /// The law evaluated to a non-finite value (an overflow near a singularity).
+    NonFiniteControl {
+        /// The value of u1.
+        u1: f64,
+        /// The value of u2.
+        u2: f64,
+    },
+}
+
+impl fmt::Display for ControlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ControlError::NonFiniteState { index, value } => {
+                write!(f, "state component ξ{} is not finite: {value}", index + 1)
+            }
+            ControlError::RhoAlphaZero => {
+                write!(f, "ρα = ‖x*‖ = 0: α is undefined where x2 = x3 = 0")
+            }
+            ControlError::BetaOutsideOmega { beta, omega } => {
+                write!(f, "β = arg g*2 = {beta:.6} lies outside Ω = {omega}")
+            }
+            ControlError::AlphaOutsideDomain { alpha, omega } => write!(
+                f,
+                "α = {alpha:.6} lies in neither Ω = {omega} nor Ω′ = (Ω ⊕ π) − Ω"
+            ),
+            ControlError::InputGainVanishes { h1_g11 } => write!(
+                f,
+                "h1·g11 = {h1_g11} here: u1 does not act on β (assumptions A3, A4)"
+            ),
+            ControlError::GammaDbetaVanishes => {
+                write!(f, "∂γ/∂β = 0 here (assumption A7)")
+            }
+            ControlError::NonFiniteControl { u1, u2 } => {
+                write!(f, "the control is not finite here: u1 = {u1}, u2 = {u2}")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for ConfigError {}
+
+#[cfg(feature = "std")]
+impl std::error::Error for ControlError {}

@@ -1,0 +1,57 @@
+//! The controller gains k1, k2, m, c of the law (27), (31).
+
+use crate::error::ConfigError;
+
+/// Gains of the control law: `k1, k2, c > 0` and `m = 2k + 1` odd (eqs. 27, 31).
+///
+/// A plain value; a system's constructor validates it.
+///
+/// # Example
+///
+/// ```
+/// use controller_core::Gains;
+///
+/// assert!(Gains::PAPER.validate().is_ok());
+/// assert!(Gains { m: 2, ..Gains::PAPER }.validate().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    /// Convergence rate of γ: V̇2 = −c k1 γ² (eq. 35).
+    pub k1: f64,
+    /// Convergence rate of ρα and α (eqs. 28, 30).
+    pub k2: f64,
+    /// Exponent of cos(β − α) in the law, odd and at least 1.
+    pub m: u32,
+    /// Weight of γ against γ0 in V2 = ½ c γ² + ½ γ0² (eq. 32).
+    pub c: f64,
+}
+
+impl Gains {
+    /// The gains of the paper's experiments (Section 5.3): k1 = 3, k2 = 1, m = 3, c = 0.5.
+    pub const PAPER: Gains = Gains {
+        k1: 3.0,
+        k2: 1.0,
+        m: 3,
+        c: 0.5,
+    };
+
+    /// Checks `k1, k2, c > 0` and finite, and `m` odd.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        for (name, value) in [("k1", self.k1), ("k2", self.k2), ("c", self.c)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ConfigError::Gain { name, value });
+            }
+        }
+        if self.m % 2 == 0 {
+            return Err(ConfigError::EvenExponent { m: self.m });
+        }
+        Ok(())
+    }
+}
+
+impl Default for Gains {
+    /// [`Gains::PAPER`].
+    fn default() -> Self {
+        Gains::PAPER
+    }
+}

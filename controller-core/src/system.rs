@@ -1,0 +1,59 @@
+//! The interface every generated system implements, so runtime code (the simulator, the
+//! hybrid controller, the assumption checks) works with any of them.
+
+use crate::angle::Omega;
+use crate::control::{Control, Polar};
+use crate::error::ControlError;
+use crate::gains::Gains;
+
+/// A system ẋ = g1(x) u1 + g2(x) u2 with its derived polar-representation controller.
+///
+/// Implemented by the structs `polar_controller!` generates. States are in the original
+/// coordinates ξ; the error is x = ξ − ξd (eq. 54).
+pub trait PolarSystem {
+    /// The system's name, as declared.
+    fn name(&self) -> &'static str;
+
+    /// The target ξd.
+    fn target(&self) -> [f64; 3];
+
+    /// The gains the controller was built with.
+    fn gains(&self) -> Gains;
+
+    /// The design interval Ω of β.
+    fn omega(&self) -> Omega;
+
+    /// β0 = arg g*2 at the target (x = 0).
+    fn beta0(&self) -> f64;
+
+    /// The vector field g1(ξ) = [g11, 0, 0].
+    fn g1(&self, xi: &[f64; 3]) -> [f64; 3];
+
+    /// The vector field g2(ξ) = [g21, g22, g23].
+    fn g2(&self, xi: &[f64; 3]) -> [f64; 3];
+
+    /// h1 = (g22 ∂g23/∂x1 − g23 ∂g22/∂x1) / ρβ² (eq. 14).
+    fn h1(&self, xi: &[f64; 3]) -> f64;
+
+    /// h2 = g*2ᵀ J (∂g*2/∂x*) g*2 / ρβ² (eq. 15).
+    fn h2(&self, xi: &[f64; 3]) -> f64;
+
+    /// The design function γ(α, β).
+    fn gamma(&self, alpha: f64, beta: f64) -> f64;
+
+    /// ∂γ/∂α.
+    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64;
+
+    /// ∂γ/∂β.
+    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64;
+
+    /// sin(β − α) / γ(α, β), finite across its removable singularity on α = β and
+    /// α = β ⊕ π (where it takes its limit, see assumption A8).
+    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64;
+
+    /// The polar coordinates of ξ (eqs. 6–11).
+    fn polar(&self, xi: &[f64; 3]) -> Polar;
+
+    /// The control law u2 (eq. 27), u1 (eq. 31) at the state ξ.
+    fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError>;
+}
