@@ -135,13 +135,19 @@ impl Arena {
 
     /// Every node reachable from `roots`, in topological order (children first).
     pub fn reachable(&self, roots: &[ExprId]) -> Vec<ExprId> {
+        self.reachable_until(roots, |_| false)
+    }
+
+    /// Every node reachable from `roots` without passing through a node where `stop`
+    /// holds (such nodes are included, their children are not), in topological order.
+    pub fn reachable_until(&self, roots: &[ExprId], stop: impl Fn(ExprId) -> bool) -> Vec<ExprId> {
         let Some(max) = roots.iter().max() else {
             return Vec::new();
         };
         let mut seen = vec![false; max.index() + 1];
         let mut stack = roots.to_vec();
         while let Some(id) = stack.pop() {
-            if !std::mem::replace(&mut seen[id.index()], true) {
+            if !std::mem::replace(&mut seen[id.index()], true) && !stop(id) {
                 stack.extend_from_slice(self.node(id).children());
             }
         }

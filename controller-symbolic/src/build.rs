@@ -246,6 +246,20 @@ impl Arena {
         self.intern(Node::Call2(f, [a, b]))
     }
 
+    /// `if a < b { then } else { otherwise }`.
+    ///
+    /// Differentiation and substitution go into both branches; emission evaluates the
+    /// condition at run time.
+    pub fn select(&mut self, a: ExprId, b: ExprId, then: ExprId, otherwise: ExprId) -> ExprId {
+        if then == otherwise {
+            return then;
+        }
+        if let (Some(x), Some(y)) = (self.as_constant(a), self.as_constant(b)) {
+            return if x < y { then } else { otherwise };
+        }
+        self.intern(Node::Select([a, b, then, otherwise]))
+    }
+
     /// `√(a² + b²)`: stored as a square root, so it shares and differentiates like one.
     pub fn hypot(&mut self, a: ExprId, b: ExprId) -> ExprId {
         let a2 = self.pow(a, 2);

@@ -37,31 +37,38 @@ pub struct OpCount {
     pub neg: usize,
     /// Calls into the math module (including `powi`).
     pub calls: usize,
+    /// Comparisons of piecewise expressions (both branches are counted too).
+    pub comparisons: usize,
 }
 
 impl OpCount {
     /// The count for the code emitted for `roots`.
     pub fn of(arena: &Arena, roots: &[ExprId]) -> OpCount {
         let schedule = Schedule::new(arena, roots, Binding::Shared);
-        let mut walker = Walker {
-            arena,
-            schedule: &schedule,
-            target: Counter,
-        };
-        let bound: OpCount = schedule
-            .bound_nodes()
-            .map(|id| walker.definition(id))
-            .fold(OpCount::default(), Add::add);
-        roots
-            .iter()
-            .map(|&root| walker.reference(root, Precedence::Sum))
-            .fold(bound, Add::add)
+        count_schedule(arena, &schedule, roots)
     }
 
     /// All operations together.
     pub fn total(&self) -> usize {
-        self.add + self.mul + self.div + self.neg + self.calls
+        self.add + self.mul + self.div + self.neg + self.calls + self.comparisons
     }
+}
+
+/// The count of the code a schedule writes for `roots`: its bindings and its outputs.
+pub(crate) fn count_schedule(arena: &Arena, schedule: &Schedule, roots: &[ExprId]) -> OpCount {
+    let mut walker = Walker {
+        arena,
+        schedule,
+        target: Counter,
+    };
+    let bound: OpCount = schedule
+        .bound_nodes()
+        .map(|id| walker.definition(id))
+        .fold(OpCount::default(), Add::add);
+    roots
+        .iter()
+        .map(|&root| walker.reference(root, Precedence::Sum))
+        .fold(bound, Add::add)
 }
 
 impl Add for OpCount {
@@ -74,6 +81,7 @@ impl Add for OpCount {
             div: self.div + other.div,
             neg: self.neg + other.neg,
             calls: self.calls + other.calls,
+            comparisons: self.comparisons + other.comparisons,
         }
     }
 }
@@ -82,14 +90,18 @@ impl fmt::Display for OpCount {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} ops ({} add, {} mul, {} div, {} neg, {} calls)",
+            "{} ops ({} add, {} mul, {} div, {} neg, {} calls",
             self.total(),
             self.add,
             self.mul,
             self.div,
             self.neg,
             self.calls
-        )
+        )?;
+        if self.comparisons > 0 {
+            write!(f, ", {} comparisons", self.comparisons)?;
+        }
+        write!(f, ")")
     }
 }
 
@@ -162,5 +174,13 @@ impl Target for Counter {
 
     fn parenthesize(&mut self, inner: OpCount) -> OpCount {
         inner
+    }
+
+    fn select(&mut self, operands: [OpCount; 4]) -> OpCount {
+        let comparison = OpCount {
+            comparisons: 1,
+            ..OpCount::default()
+        };
+        operands.into_iter().fold(comparison, Add::add)
     }
 }

@@ -56,6 +56,12 @@ impl Arena {
                 self.mul(outer, inner)
             }
             Node::Call2(f, [a, b]) => self.diff_call2(f, a, b, var),
+            // piecewise: each branch's derivative (the switch itself is not differentiated)
+            Node::Select([a, b, then, otherwise]) => {
+                let then = self.diff(then, var);
+                let otherwise = self.diff(otherwise, var);
+                self.select(a, b, then, otherwise)
+            }
         }
     }
 

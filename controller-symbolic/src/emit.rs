@@ -3,7 +3,7 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{quote, ToTokens};
 
-use crate::count::OpCount;
+use crate::count::{count_schedule, OpCount};
 use crate::form::Precedence;
 use crate::node::{ExprId, Node, Symbol};
 use crate::render::{BinaryOp, Target, Walker};
@@ -53,7 +53,8 @@ impl Emitted {
 ///
 /// A variable is written as an identifier with its symbol's name (call-site hygiene, so
 /// it resolves to the caller's binding of that name); bound nodes are named `t0`, `t1`, …
-/// with mixed-site hygiene, so they never clash with the caller's names.
+/// with mixed-site hygiene, so they never clash with the caller's names. For code in
+/// stages, or variables under other names, use an [`Emitter`].
 ///
 /// # Example
 ///
@@ -69,45 +70,103 @@ impl Emitted {
 /// assert_eq!(code.bindings.len(), 1); // sin(x) is computed once
 /// ```
 pub fn emit(arena: &Arena, roots: &[ExprId], math: &MathPath) -> Emitted {
-    let schedule = Schedule::new(arena, roots, Binding::Shared);
-    let mut walker = Walker {
-        arena,
-        schedule: &schedule,
-        target: Tokens {
+    Emitter::new(arena, math).emit(roots)
+}
+
+/// Emits code in stages that share their bindings.
+///
+/// Each [`Emitter::emit`] binds the shared nodes of its roots not already available, and
+/// remembers them, so a later stage refers to what an earlier one computed instead of
+/// computing it again. [`Emitter::define`] makes any node (a variable, or a value the
+/// caller computed itself) available under the caller's tokens.
+///
+/// # Example
+///
+/// ```
+/// use controller_symbolic::{Arena, Emitter, Func, MathPath};
+/// use quote::quote;
+///
+/// let mut arena = Arena::new();
+/// let x = arena.var("x");
+/// let sin_x = arena.call(Func::Sin, x);
+/// let first = arena.mul(sin_x, sin_x);
+/// let second = arena.add(sin_x, x);
+/// let math = MathPath::default();
+/// let mut emitter = Emitter::new(&arena, &math);
+/// emitter.define(x, quote!(state[0]));
+/// let stage1 = emitter.emit(&[first, sin_x]);
+/// let stage2 = emitter.emit(&[second]);
+/// assert!(stage2.bindings.is_empty()); // sin(x) comes from the first stage
+/// assert_eq!(stage2.outputs[0].to_string(), "state [0] + t0");
+/// ```
+pub struct Emitter<'a> {
+    arena: &'a Arena,
+    target: Tokens<'a>,
+    bound: usize,
+}
+
+impl<'a> Emitter<'a> {
+    /// An emitter for nodes of `arena`, with math calls through `math`.
+    pub fn new(arena: &'a Arena, math: &'a MathPath) -> Self {
+        let target = Tokens {
             math,
             names: vec![None; arena.len()],
-        },
-    };
-    let mut bindings = Vec::new();
-    for (k, id) in schedule.bound_nodes().enumerate() {
-        let value = walker.definition(id);
-        let name = Ident::new(&format!("t{k}"), Span::mixed_site());
-        bindings.push(quote!(let #name: f64 = #value;));
-        walker.target.names[id.index()] = Some(name);
+        };
+        Emitter {
+            arena,
+            target,
+            bound: 0,
+        }
     }
-    let outputs = roots
-        .iter()
-        .map(|&root| walker.reference(root, Precedence::Sum))
-        .collect();
-    Emitted {
-        bindings,
-        outputs,
-        count: OpCount::of(arena, roots),
+
+    /// Makes `id` available as `tokens`: later stages write `tokens` for it.
+    pub fn define(&mut self, id: ExprId, tokens: TokenStream) {
+        self.target.names[id.index()] = Some(tokens);
+    }
+
+    /// The next stage: bindings for the shared nodes of `roots` not yet available, and
+    /// an expression for each root.
+    pub fn emit(&mut self, roots: &[ExprId]) -> Emitted {
+        let known: Vec<bool> = self.target.names.iter().map(Option::is_some).collect();
+        let schedule = Schedule::with_known(self.arena, roots, Binding::Shared, &known);
+        let mut walker = Walker {
+            arena: self.arena,
+            schedule: &schedule,
+            target: &mut self.target,
+        };
+        let mut bindings = Vec::new();
+        for id in schedule.bound_nodes() {
+            let value = walker.definition(id);
+            let name = Ident::new(&format!("t{}", self.bound), Span::mixed_site());
+            self.bound += 1;
+            bindings.push(quote!(let #name: f64 = #value;));
+            walker.target.names[id.index()] = Some(name.into_token_stream());
+        }
+        let outputs = roots
+            .iter()
+            .map(|&root| walker.reference(root, Precedence::Sum))
+            .collect();
+        let count = count_schedule(self.arena, &schedule, roots);
+        Emitted {
+            bindings,
+            outputs,
+            count,
+        }
     }
 }
 
 /// Writes Rust tokens.
 struct Tokens<'a> {
     math: &'a MathPath,
-    names: Vec<Option<Ident>>,
+    names: Vec<Option<TokenStream>>,
 }
 
-impl Target for Tokens<'_> {
+impl Target for &mut Tokens<'_> {
     type Out = TokenStream;
 
     fn named(&mut self, arena: &Arena, id: ExprId) -> TokenStream {
         if let Some(name) = &self.names[id.index()] {
-            return name.to_token_stream();
+            return name.clone();
         }
         match arena.node(id) {
             Node::Var(symbol) => variable(arena, *symbol),
@@ -159,6 +218,10 @@ impl Target for Tokens<'_> {
 
     fn parenthesize(&mut self, inner: TokenStream) -> TokenStream {
         quote!((#inner))
+    }
+
+    fn select(&mut self, [lhs, rhs, then, otherwise]: [TokenStream; 4]) -> TokenStream {
+        quote!(if #lhs < #rhs { #then } else { #otherwise })
     }
 }
 

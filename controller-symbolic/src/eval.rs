@@ -46,6 +46,7 @@ impl Tape {
                 Node::Pow(base, n) => Node::Pow(relocate(base), *n),
                 Node::Call(f, a) => Node::Call(*f, relocate(a)),
                 Node::Call2(f, [a, b]) => Node::Call2(*f, [relocate(a), relocate(b)]),
+                Node::Select(args) => Node::Select(args.each_ref().map(relocate)),
                 leaf => leaf.clone(),
             })
             .collect();
@@ -73,6 +74,13 @@ impl Tape {
                 Node::Pow(base, n) => value(base).powi(*n),
                 Node::Call(f, a) => f.apply(value(a)),
                 Node::Call2(f, [a, b]) => f.apply(value(a), value(b)),
+                Node::Select([a, b, then, otherwise]) => {
+                    if value(a) < value(b) {
+                        value(then)
+                    } else {
+                        value(otherwise)
+                    }
+                }
             };
             values.push(result);
         }

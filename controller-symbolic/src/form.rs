@@ -3,7 +3,7 @@
 
 use crate::func::Func;
 use crate::node::{ExprId, Node};
-use crate::schedule::{is_leaf, Schedule};
+use crate::schedule::Schedule;
 use crate::Arena;
 
 /// A node in written form.
@@ -23,6 +23,8 @@ pub(crate) enum Form {
     Call(&'static str, Vec<Form>),
     /// `aⁿ` for `n ≥ 2`.
     Power(Box<Form>, u32),
+    /// `if a < b { c } else { d }`, of four children.
+    Select([ExprId; 4]),
 }
 
 /// Whether `bⁿ` is written as repeated multiplication rather than a `powi` call.
@@ -55,6 +57,8 @@ impl Form {
             Form::Power(_, n) if repeats_small_powers && is_small_power(*n) => Precedence::Product,
             Form::Neg(_) => Precedence::Unary,
             Form::Ref(_) | Form::Number(_) | Form::Call(..) | Form::Power(..) => Precedence::Atom,
+            // always bound, so only ever written as a whole definition
+            Form::Select(_) => Precedence::Sum,
         }
     }
 }
@@ -80,6 +84,7 @@ pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId, reciprocal_t
         &Node::Call(f, a) if reciprocal_trig => lower_call(f, a),
         &Node::Call(f, a) => Form::Call(f.name(), vec![Form::Ref(a)]),
         Node::Call2(f, [a, b]) => Form::Call(f.name(), vec![Form::Ref(*a), Form::Ref(*b)]),
+        Node::Select(args) => Form::Select(*args),
     }
 }
 
@@ -98,7 +103,7 @@ fn lower_sum(arena: &Arena, schedule: &Schedule, terms: &[ExprId]) -> Form {
 
 /// A term of a sum as (is it subtracted, its magnitude).
 fn signed_term(arena: &Arena, schedule: &Schedule, term: ExprId) -> (bool, Form) {
-    if schedule.is_bound(term) {
+    if schedule.is_opaque(term) {
         return (false, Form::Ref(term));
     }
     match arena.node(term) {
@@ -131,10 +136,10 @@ fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId])
     }
     for &factor in factors {
         match *arena.node(factor) {
-            Node::Pow(base, n) if n < 0 && !schedule.is_bound(factor) => {
+            Node::Pow(base, n) if n < 0 && !schedule.is_opaque(factor) => {
                 denominator.push(positive_power(base, n.unsigned_abs()));
             }
-            Node::Pow(base, n) if !schedule.is_bound(factor) => {
+            Node::Pow(base, n) if !schedule.is_opaque(factor) => {
                 numerator.push(positive_power(base, n.unsigned_abs()));
             }
             _ => numerator.push(Form::Ref(factor)),
@@ -173,9 +178,4 @@ fn lower_call(f: Func, a: ExprId) -> Form {
         Vec::new(),
         vec![Form::Call(reciprocal_of, vec![Form::Ref(a)])],
     )
-}
-
-/// Whether `id` is written by name (a bound node or a leaf) rather than in full.
-pub(crate) fn is_named(arena: &Arena, schedule: &Schedule, id: ExprId) -> bool {
-    schedule.is_bound(id) || is_leaf(arena.node(id))
 }

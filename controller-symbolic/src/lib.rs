@@ -46,7 +46,7 @@ mod subst;
 
 pub use arena::Arena;
 pub use count::OpCount;
-pub use emit::{emit, Emitted, MathPath};
+pub use emit::{emit, Emitted, Emitter, MathPath};
 pub use eval::Tape;
 pub use func::{Func, Func2};
 pub use node::{ExprId, Node, Real, Symbol};

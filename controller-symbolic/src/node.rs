@@ -88,6 +88,8 @@ pub enum Node {
     Call(Func, ExprId),
     /// `f(a, b)` for a binary function.
     Call2(Func2, [ExprId; 2]),
+    /// `if a < b { c } else { d }`: a piecewise expression, `[a, b, c, d]`.
+    Select([ExprId; 4]),
 }
 
 impl Node {
@@ -98,6 +100,7 @@ impl Node {
             Node::Add(ops) | Node::Mul(ops) => ops,
             Node::Pow(base, _) | Node::Call(_, base) => std::slice::from_ref(base),
             Node::Call2(_, args) => args,
+            Node::Select(args) => args,
         }
     }
 }

@@ -132,4 +132,8 @@ impl Target for Text {
     fn parenthesize(&mut self, inner: String) -> String {
         format!("({inner})")
     }
+
+    fn select(&mut self, [lhs, rhs, then, otherwise]: [String; 4]) -> String {
+        format!("if {lhs} < {rhs} {{ {then} }} else {{ {otherwise} }}")
+    }
 }

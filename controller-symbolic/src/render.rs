@@ -1,6 +1,6 @@
 //! Walks written forms in precedence order for one output target.
 
-use crate::form::{is_named, is_small_power, lower, Form, Precedence};
+use crate::form::{is_small_power, lower, Form, Precedence};
 use crate::node::ExprId;
 use crate::schedule::Schedule;
 use crate::Arena;
@@ -33,6 +33,8 @@ pub(crate) trait Target {
     /// Whether `b²` and `b³` are written as repeated products.
     fn repeats_small_powers(&self) -> bool;
     fn parenthesize(&mut self, inner: Self::Out) -> Self::Out;
+    /// `if lhs < rhs { then } else { otherwise }`.
+    fn select(&mut self, operands: [Self::Out; 4]) -> Self::Out;
 }
 
 /// Writes forms of one schedule into a target.
@@ -51,7 +53,7 @@ impl<T: Target> Walker<'_, T> {
 
     /// `id` as used from a parent: by name when bound or a leaf, else in full.
     pub(crate) fn reference(&mut self, id: ExprId, context: Precedence) -> T::Out {
-        if is_named(self.arena, self.schedule, id) {
+        if self.schedule.is_named(self.arena, id) {
             return self.target.named(self.arena, id);
         }
         let form = lower(self.arena, self.schedule, id, self.target.reciprocal_trig());
@@ -89,6 +91,10 @@ impl<T: Target> Walker<'_, T> {
                 self.target.call(name, args)
             }
             Form::Power(base, n) => self.power(base, *n),
+            Form::Select(args) => {
+                let operands = args.map(|id| self.reference(id, Precedence::Sum));
+                self.target.select(operands)
+            }
         }
     }
 

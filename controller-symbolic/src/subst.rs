@@ -56,6 +56,7 @@ impl Arena {
             Node::Pow(_, n) => self.pow(children[0], n),
             Node::Call(f, _) => self.call(f, children[0]),
             Node::Call2(f, _) => self.call2(f, children[0], children[1]),
+            Node::Select(_) => self.select(children[0], children[1], children[2], children[3]),
         };
         memo.insert(expr, result);
         result

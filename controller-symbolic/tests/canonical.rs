@@ -265,3 +265,25 @@ fn simultaneous_substitution_swaps_variables() {
     let swapped = a.substitute_all(quotient, &[(sx, y), (sy, x)]);
     assert_eq!(swapped, a.div(y, x));
 }
+
+#[test]
+fn a_select_with_equal_branches_or_a_constant_condition_is_its_branch() {
+    let (mut a, x, y, z) = setup();
+    assert_eq!(a.select(x, y, z, z), z);
+    let one = a.constant(1.0);
+    let two = a.constant(2.0);
+    assert_eq!(a.select(one, two, x, y), x);
+    assert_eq!(a.select(two, one, x, y), y);
+}
+
+#[test]
+fn a_select_differentiates_branchwise() {
+    let (mut a, x, y, _) = setup();
+    let x2 = a.pow(x, 2);
+    let x3 = a.pow(x, 3);
+    let piecewise = a.select(x, y, x2, x3);
+    let derivative = a.diff(piecewise, a.as_var(x).unwrap());
+    let two_x = a.scale(2.0, x);
+    let three_x2 = a.scale(3.0, x2);
+    assert_eq!(derivative, a.select(x, y, two_x, three_x2));
+}

@@ -190,3 +190,70 @@ fn emitted_code_computes_what_the_dag_computes() {
         }
     }
 }
+
+#[test]
+fn a_later_stage_reuses_the_bindings_of_an_earlier_one() {
+    let mut arena = Arena::new();
+    let (first, sum) = repeated_sum(&mut arena);
+    let cos = arena.call(Func::Cos, sum);
+    let second = arena.scale(2.0, cos);
+    let math = MathPath::default();
+    let mut emitter = controller_symbolic::Emitter::new(&arena, &math);
+    let stage1 = emitter.emit(&[first]);
+    let stage2 = emitter.emit(&[second]);
+    let text = format!("{} {}", code(&stage1), code(&stage2));
+    // x + y was bound by the first stage; cos(x + y) was used once there, inline, so
+    // the second stage computes it again from the binding
+    assert_eq!(text.matches("x + y").count(), 1, "{text}");
+    assert!(stage2.bindings.is_empty(), "{text}");
+    assert_eq!(
+        stage2.outputs[0].to_string(),
+        "2.0 * :: controller_core :: math :: cos (t0)"
+    );
+    assert_eq!((stage2.count.add, stage2.count.calls), (0, 1));
+}
+
+#[test]
+fn defined_nodes_are_written_as_given() {
+    let mut arena = Arena::new();
+    let x = arena.var("x");
+    let exp = arena.call(Func::Exp, x);
+    let root = arena.add(exp, x);
+    let math = MathPath::default();
+    let mut emitter = controller_symbolic::Emitter::new(&arena, &math);
+    emitter.define(x, quote!(input[0]));
+    emitter.define(exp, quote!(cached_exp));
+    let emitted = emitter.emit(&[root]);
+    assert_eq!(emitted.outputs[0].to_string(), "input [0] + cached_exp");
+    assert_eq!(emitted.count.total(), 1);
+}
+
+#[test]
+fn a_select_is_bound_and_emitted_as_an_if() {
+    let mut arena = Arena::new();
+    let x = arena.var("x");
+    let small = arena.constant(1e-3);
+    let abs = arena.call(Func::Abs, x);
+    let sin = arena.call(Func::Sin, x);
+    let quotient = arena.div(sin, x);
+    let one = arena.constant(1.0);
+    let x2 = arena.pow(x, 2);
+    let sixth = arena.scale(1.0 / 6.0, x2);
+    let series = arena.sub(one, sixth);
+    let sinc = arena.select(small, abs, quotient, series);
+    let root = arena.scale(2.0, sinc);
+    let emitted = emit(&arena, &[root], &MathPath(quote!(f64)));
+    let text = code(&emitted);
+    assert_eq!(emitted.bindings.len(), 1, "{text}");
+    assert!(text.contains("if 0.001 < f64 :: abs (x) {"), "{text}");
+    assert_eq!(emitted.count.comparisons, 1);
+    let block: syn::Block = syn::parse2(emitted.block()).expect("emitted code parses");
+    assert_eq!(block.stmts.len(), 2);
+    for (point, expected) in [
+        (0.5f64, 2.0 * 0.5f64.sin() / 0.5),
+        (1e-4, 2.0 * (1.0 - 1e-8 / 6.0)),
+    ] {
+        let value = arena.eval(root, &arena.env(&[("x", point)]));
+        assert!((value - expected).abs() < 1e-15, "{value} vs {expected}");
+    }
+}
