@@ -1,0 +1,250 @@
+//! Derivation: from g1, g2 and γ to the polar coordinates, h1, h2, the partials of γ and
+//! the control law (27), (31), all in closed form.
+
+use controller_symbolic::{ExprId, Func, Func2, Symbol};
+
+use crate::lower::System;
+
+/// Where |sin(β − α)| falls below this, s/γ is evaluated by its series about the line
+/// γ = 0 instead of as a quotient (see [`sin_over_gamma`]). At this distance the quotient
+/// has lost about 12 digits and the series about as many; both are good to ~1e-11.
+pub(crate) const SINGULAR_GUARD: f64 = 1e-4;
+
+/// A system with its derived law; every quantity a node of the system's arena.
+pub(crate) struct Law {
+    pub(crate) system: System,
+    pub(crate) parts: Parts,
+    pub(crate) control: ControlLaw,
+}
+
+/// The quantities the law is built from.
+pub(crate) struct Parts {
+    /// Run-time parameters: the gains, β0 and cos^m(β − α) (m is a run-time integer).
+    pub(crate) k1: ExprId,
+    pub(crate) k2: ExprId,
+    pub(crate) c: ExprId,
+    pub(crate) beta0: ExprId,
+    pub(crate) cos_m: ExprId,
+    /// ρα, ρβ as variables, for the documented form of the law.
+    pub(crate) rho_alpha_var: ExprId,
+    pub(crate) rho_beta_var: ExprId,
+    /// The polar representation in ξ (eqs. 6–11): ρα, α, ρβ, β and cos(β − α).
+    pub(crate) rho_alpha: ExprId,
+    pub(crate) alpha: ExprId,
+    pub(crate) rho_beta: ExprId,
+    pub(crate) beta: ExprId,
+    pub(crate) cos_beta_alpha: ExprId,
+    /// β0 = arg g*2(ξd), in the target variables.
+    pub(crate) beta0_at_target: ExprId,
+    /// h1 (eq. 14) and h2 (eq. 15), in ξ.
+    pub(crate) h1: ExprId,
+    pub(crate) h2: ExprId,
+    /// ∂γ/∂α, ∂γ/∂β and the guarded s/γ, in the angle variables.
+    pub(crate) gamma_dalpha: ExprId,
+    pub(crate) gamma_dbeta: ExprId,
+    pub(crate) sin_over_gamma: ExprId,
+}
+
+/// The control law (27), (31).
+pub(crate) struct ControlLaw {
+    /// u1 (31), u2 (27) in the angle and ρ variables, as documented.
+    pub(crate) u1_display: ExprId,
+    pub(crate) u2_display: ExprId,
+    /// u1, u2, h1 g11 and ∂γ/∂β at the state, in ξ: what `control` computes.
+    pub(crate) u1: ExprId,
+    pub(crate) u2: ExprId,
+    pub(crate) h1_g11: ExprId,
+    pub(crate) gamma_dbeta_at_state: ExprId,
+}
+
+/// Derives the law of `system`.
+pub(crate) fn derive(mut system: System) -> Law {
+    let a = &mut system.arena;
+    let [k1, k2, c, beta0, cos_m, rho_alpha_var, rho_beta_var] =
+        ["k1", "k2", "c", "beta0", "cos_m", "rho_alpha", "rho_beta"].map(|name| a.var(name));
+    let [rho_alpha, alpha, rho_beta, beta, cos_beta_alpha, beta0_at_target] = polar(&mut system);
+    let (h1, h2) = h1_h2(&mut system);
+    let a = &mut system.arena;
+    let alpha_s = a.as_var(system.alpha).expect("a variable");
+    let beta_s = a.as_var(system.beta).expect("a variable");
+    let gamma_dalpha = a.diff(system.gamma, alpha_s);
+    let gamma_dbeta = a.diff(system.gamma, beta_s);
+    let sin_over_gamma = sin_over_gamma(&mut system, gamma_dbeta);
+    let parts = Parts {
+        k1,
+        k2,
+        c,
+        beta0,
+        cos_m,
+        rho_alpha_var,
+        rho_beta_var,
+        rho_alpha,
+        alpha,
+        rho_beta,
+        beta,
+        cos_beta_alpha,
+        beta0_at_target,
+        h1,
+        h2,
+        gamma_dalpha,
+        gamma_dbeta,
+        sin_over_gamma,
+    };
+    let control = control_law(&mut system, &parts);
+    Law {
+        system,
+        parts,
+        control,
+    }
+}
+
+/// `[ρα, α, ρβ, β, cos(β − α), β0]`: ρα = ‖x*‖, α = arg x* with x* = ξ* − ξd*,
+/// ρβ = ‖g*2‖, β = arg g*2 (eqs. 6–11), and β0 = β at ξ = ξd.
+fn polar(system: &mut System) -> [ExprId; 6] {
+    let a = &mut system.arena;
+    let x2 = a.sub(system.state[1], system.target[1]);
+    let x3 = a.sub(system.state[2], system.target[2]);
+    let rho_alpha = a.hypot(x2, x3);
+    let alpha = a.call2(Func2::Atan2, x3, x2);
+    let [_, g22, g23] = system.g2;
+    let rho_beta = a.hypot(g22, g23);
+    let beta = a.call2(Func2::Atan2, g23, g22);
+    let difference = a.sub(beta, alpha);
+    let cos_beta_alpha = a.call(Func::Cos, difference);
+    let to_target: Vec<(Symbol, ExprId)> = (0..3)
+        .map(|i| {
+            (
+                a.as_var(system.state[i]).expect("a variable"),
+                system.target[i],
+            )
+        })
+        .collect();
+    let beta0 = a.substitute_all(beta, &to_target);
+    [rho_alpha, alpha, rho_beta, beta, cos_beta_alpha, beta0]
+}
+
+/// h1 = (g22 ∂g23/∂x1 − g23 ∂g22/∂x1) / ρβ² (eq. 14) and
+/// h2 = (g22 b2 − g23 b1) / ρβ² with b = (∂g*2/∂x*) g*2 (eq. 15), in ξ (∂/∂x = ∂/∂ξ).
+fn h1_h2(system: &mut System) -> (ExprId, ExprId) {
+    let a = &mut system.arena;
+    let [xi1, xi2, xi3] = system.state.map(|v| a.as_var(v).expect("a variable"));
+    let [_, g22, g23] = system.g2;
+    let g22_2 = a.pow(g22, 2);
+    let g23_2 = a.pow(g23, 2);
+    let rho_beta_squared = a.add(g22_2, g23_2);
+    let dg22_dx1 = a.diff(g22, xi1);
+    let dg23_dx1 = a.diff(g23, xi1);
+    let h1_numerator = cross(a, [g22, g23], [dg22_dx1, dg23_dx1]);
+    let h1 = a.div(h1_numerator, rho_beta_squared);
+    // b = (∂g*2/∂x*) g*2, row by row
+    let mut b = [g22; 2];
+    for (row, g) in [g22, g23].into_iter().enumerate() {
+        let d2 = a.diff(g, xi2);
+        let d3 = a.diff(g, xi3);
+        let t2 = a.mul(d2, g22);
+        let t3 = a.mul(d3, g23);
+        b[row] = a.add(t2, t3);
+    }
+    let h2_numerator = cross(a, [g22, g23], b);
+    let h2 = a.div(h2_numerator, rho_beta_squared);
+    (h1, h2)
+}
+
+/// `uᵀ J v = u1 v2 − u2 v1` with J = [[0, 1], [−1, 0]].
+fn cross(a: &mut controller_symbolic::Arena, u: [ExprId; 2], v: [ExprId; 2]) -> ExprId {
+    let first = a.mul(u[0], v[1]);
+    let second = a.mul(u[1], v[0]);
+    a.sub(first, second)
+}
+
+/// s/γ with s = sin(β − α), finite across γ = 0 (assumption A8).
+///
+/// Away from the line (|s| ≥ [`SINGULAR_GUARD`]) it is the quotient. Near it, with
+/// σ = sgn cos(β − α) (+1 near α = β, −1 near α = β ⊕ π) and δ = σ s the distance of β
+/// from the zero of γ(α, ·), expanding γ about the current β gives
+/// γ = γβ δ − γββ δ²/2 + γβββ δ³/6 + O(δ⁴), so
+///
+/// ```text
+/// s/γ = σ / (γβ − σ γββ s/2 + (γβββ + γβ) s²/6) + O(s³)
+/// ```
+///
+/// whose value at s = 0 is the limit σ/γβ (L'Hôpital along β, see EQUATIONS.md).
+fn sin_over_gamma(system: &mut System, gamma_dbeta: ExprId) -> ExprId {
+    let a = &mut system.arena;
+    let beta_s = a.as_var(system.beta).expect("a variable");
+    let difference = a.sub(system.beta, system.alpha);
+    let s = a.call(Func::Sin, difference);
+    let cos = a.call(Func::Cos, difference);
+    let sigma = a.call(Func::Signum, cos);
+    let quotient = a.div(s, system.gamma);
+    let gamma_dbeta2 = a.diff(gamma_dbeta, beta_s);
+    let gamma_dbeta3 = a.diff(gamma_dbeta2, beta_s);
+    let linear = {
+        let product = a.product([sigma, gamma_dbeta2, s]);
+        a.scale(-0.5, product)
+    };
+    let quadratic = {
+        let sum = a.add(gamma_dbeta3, gamma_dbeta);
+        let s2 = a.pow(s, 2);
+        let product = a.mul(sum, s2);
+        a.scale(1.0 / 6.0, product)
+    };
+    let denominator = a.sum([gamma_dbeta, linear, quadratic]);
+    let series = a.div(sigma, denominator);
+    let guard = a.constant(SINGULAR_GUARD);
+    let abs_s = a.call(Func::Abs, s);
+    a.select(guard, abs_s, quotient, series)
+}
+
+/// u2 (27), u1 (31): first in the angle and ρ variables, then in ξ.
+fn control_law(system: &mut System, law: &Parts) -> ControlLaw {
+    let a = &mut system.arena;
+    let (alpha, beta) = (system.alpha, system.beta);
+    let beta_s = a.as_var(beta).expect("a variable");
+    let (rho_alpha, rho_beta, cos_m) = (law.rho_alpha_var, law.rho_beta_var, law.cos_m);
+    let (k1, k2, c) = (law.k1, law.k2, law.c);
+    let difference = a.sub(beta, alpha);
+    let s = a.call(Func::Sin, difference);
+    let gamma0 = a.substitute(system.gamma, beta_s, law.beta0);
+    let gamma0_dalpha = a.substitute(law.gamma_dalpha, beta_s, law.beta0);
+    // u2 = −k2 ρβ⁻¹ cos^m(β−α) ρα                                          (27)
+    let u2 = {
+        let product = a.product([k2, cos_m, rho_alpha]);
+        let quotient = a.div(product, rho_beta);
+        a.neg(quotient)
+    };
+    // (1/γβ)(−k1 γ + k2 s C γα + (k2/c)(s/γ) γ0 γ0α C)                     (31)
+    let bracket = {
+        let decay = a.mul(k1, system.gamma);
+        let decay = a.neg(decay);
+        let coupling = a.product([k2, s, cos_m, law.gamma_dalpha]);
+        let k2_over_c = a.div(k2, c);
+        let singular = a.product([k2_over_c, law.sin_over_gamma, gamma0, gamma0_dalpha, cos_m]);
+        a.sum([decay, coupling, singular])
+    };
+    let steering = a.div(bracket, law.gamma_dbeta);
+    // (h2 + h1 g21) k2 (ρα/ρβ) C, the compensation of u2's effect on β
+    let compensation = {
+        let h1_g21 = a.mul(law.h1, system.g2[0]);
+        let drift = a.add(law.h2, h1_g21);
+        let ratio = a.div(rho_alpha, rho_beta);
+        a.product([drift, k2, ratio, cos_m])
+    };
+    let h1_g11 = a.mul(law.h1, system.g11);
+    let numerator = a.add(steering, compensation);
+    let u1 = a.div(numerator, h1_g11);
+    let in_state = [
+        (beta_s, law.beta),
+        (a.as_var(alpha).expect("a variable"), law.alpha),
+        (a.as_var(rho_alpha).expect("a variable"), law.rho_alpha),
+        (a.as_var(rho_beta).expect("a variable"), law.rho_beta),
+    ];
+    ControlLaw {
+        u1_display: u1,
+        u2_display: u2,
+        u1: a.substitute_all(u1, &in_state),
+        u2: a.substitute_all(u2, &in_state),
+        h1_g11,
+        gamma_dbeta_at_state: a.substitute_all(law.gamma_dbeta, &in_state),
+    }
+}

@@ -1,0 +1,340 @@
+//! Emission: the derived law as a struct, its constructor, its methods and an
+//! implementation of `controller_core::PolarSystem`.
+
+use controller_symbolic::{Arena, Emitter, ExprId, MathPath};
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::derive::Law;
+use crate::docs;
+
+/// A hygienic local name: never clashes with the user's names, nor they with it.
+fn local(name: &str) -> Ident {
+    Ident::new(name, Span::mixed_site())
+}
+
+/// The generated items for `law`, named `name`.
+pub(crate) fn items(
+    law: &Law,
+    attrs: &[syn::Attribute],
+    vis: &syn::Visibility,
+    name: &Ident,
+) -> TokenStream {
+    let docs = docs::law_docs(law);
+    let constructor = constructor(law);
+    let control = control(law);
+    let accessors = accessors(law);
+    let (lo, hi) = law.system.omega;
+    quote! {
+        #(#attrs)*
+        #docs
+        #[derive(Clone, Copy, Debug, PartialEq)]
+        #vis struct #name {
+            target: [f64; 3],
+            gains: ::controller_core::Gains,
+            beta0: f64,
+        }
+
+        impl #name {
+            /// The design interval Ω of β, as declared.
+            pub const OMEGA: ::controller_core::angle::Omega =
+                ::controller_core::angle::Omega::new(#lo, #hi);
+
+            #constructor
+            #control
+            #accessors
+        }
+
+        impl ::controller_core::PolarSystem for #name {
+            fn name(&self) -> &'static str { stringify!(#name) }
+            fn target(&self) -> [f64; 3] { self.target }
+            fn gains(&self) -> ::controller_core::Gains { self.gains }
+            fn omega(&self) -> ::controller_core::angle::Omega { Self::OMEGA }
+            fn beta0(&self) -> f64 { self.beta0 }
+            fn g1(&self, xi: &[f64; 3]) -> [f64; 3] { #name::g1(self, xi) }
+            fn g2(&self, xi: &[f64; 3]) -> [f64; 3] { #name::g2(self, xi) }
+            fn h1(&self, xi: &[f64; 3]) -> f64 { #name::h1(self, xi) }
+            fn h2(&self, xi: &[f64; 3]) -> f64 { #name::h2(self, xi) }
+            fn gamma(&self, alpha: f64, beta: f64) -> f64 { #name::gamma(self, alpha, beta) }
+            fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 { #name::gamma_dalpha(self, alpha, beta) }
+            fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 { #name::gamma_dbeta(self, alpha, beta) }
+            fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 { #name::sin_over_gamma(self, alpha, beta) }
+            fn polar(&self, xi: &[f64; 3]) -> ::controller_core::Polar { #name::polar(self, xi) }
+            fn control(&self, xi: &[f64; 3])
+                -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
+            {
+                #name::control(self, xi)
+            }
+        }
+    }
+}
+
+/// The values a generated function starts from: each input variable, its local name,
+/// and the tokens that give its value (none for a parameter of that name).
+struct Inputs(Vec<(ExprId, Ident, Option<TokenStream>)>);
+
+impl Inputs {
+    /// `let` bindings for the inputs the `roots` use (so no binding goes unused), each
+    /// defined in `emitter`.
+    fn bind(&self, arena: &Arena, emitter: &mut Emitter<'_>, roots: &[ExprId]) -> TokenStream {
+        let reachable = arena.reachable(roots);
+        let mut lets = TokenStream::new();
+        for (var, name, value) in &self.0 {
+            emitter.define(*var, quote!(#name));
+            if let (Some(value), Ok(_)) = (value, reachable.binary_search(var)) {
+                lets.extend(quote!(let #name: f64 = #value;));
+            }
+        }
+        lets
+    }
+}
+
+/// The state ξ of the parameter `xi`.
+fn state_inputs(law: &Law, xi: &Ident) -> Vec<(ExprId, Ident, Option<TokenStream>)> {
+    (0..3)
+        .map(|i| {
+            (
+                law.system.state[i],
+                format_ident!("xi_{}", i, span = Span::mixed_site()),
+                Some(quote!(#xi[#i])),
+            )
+        })
+        .collect()
+}
+
+/// The target ξd and the gains of `self`.
+fn parameter_inputs(law: &Law) -> Vec<(ExprId, Ident, Option<TokenStream>)> {
+    let parts = &law.parts;
+    let mut inputs: Vec<(ExprId, Ident, Option<TokenStream>)> = (0..3)
+        .map(|i| {
+            (
+                law.system.target[i],
+                format_ident!("target_{}", i, span = Span::mixed_site()),
+                Some(quote!(self.target[#i])),
+            )
+        })
+        .collect();
+    inputs.push((parts.k1, local("k1"), Some(quote!(self.gains.k1))));
+    inputs.push((parts.k2, local("k2"), Some(quote!(self.gains.k2))));
+    inputs.push((parts.c, local("c"), Some(quote!(self.gains.c))));
+    inputs.push((parts.beta0, local("beta0"), Some(quote!(self.beta0))));
+    inputs
+}
+
+/// A function body computing `roots` from `inputs`, returning `wrap(outputs)`.
+fn body(
+    law: &Law,
+    inputs: &Inputs,
+    roots: &[ExprId],
+    wrap: impl Fn(Vec<TokenStream>) -> TokenStream,
+) -> TokenStream {
+    let math = MathPath::default();
+    let arena = &law.system.arena;
+    let mut emitter = Emitter::new(arena, &math);
+    let lets = inputs.bind(arena, &mut emitter, roots);
+    let emitted = emitter.emit(roots);
+    let bindings = &emitted.bindings;
+    let value = wrap(emitted.outputs);
+    quote!(#lets #(#bindings)* #value)
+}
+
+/// `new(target, gains)`: validates the gains and the target, computes β0 = arg g*2(ξd)
+/// and checks β0 ∈ Ω.
+fn constructor(law: &Law) -> TokenStream {
+    let target = local("target");
+    let inputs: Vec<(ExprId, Ident, Option<TokenStream>)> = (0..3)
+        .map(|i| {
+            (
+                law.system.target[i],
+                format_ident!("target_{}", i, span = Span::mixed_site()),
+                Some(quote!(#target[#i])),
+            )
+        })
+        .collect();
+    let beta0 = body(
+        law,
+        &Inputs(inputs),
+        &[law.parts.beta0_at_target],
+        |mut out| out.remove(0),
+    );
+    quote! {
+        /// A controller driving the system to `target` (ξd) with `gains`.
+        ///
+        /// # Errors
+        ///
+        /// A gain out of range, a non-finite target, or a target where β0 = arg g*2(ξd)
+        /// lies outside Ω.
+        pub fn new(#target: [f64; 3], gains: ::controller_core::Gains)
+            -> ::core::result::Result<Self, ::controller_core::ConfigError>
+        {
+            gains.validate()?;
+            for (index, &value) in #target.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(::controller_core::ConfigError::NonFiniteTarget { index, value });
+                }
+            }
+            let beta0: f64 = { #beta0 };
+            if !Self::OMEGA.contains(beta0) {
+                return Err(::controller_core::ConfigError::Beta0OutsideOmega { beta0, omega: Self::OMEGA });
+            }
+            Ok(Self { target: #target, gains, beta0 })
+        }
+    }
+}
+
+/// `control(xi)`: the polar coordinates, the feasibility checks, then u1 (31), u2 (27).
+fn control(law: &Law) -> TokenStream {
+    let xi = local("xi");
+    let parts = &law.parts;
+    let arena = &law.system.arena;
+    let math = MathPath::default();
+    let mut emitter = Emitter::new(arena, &math);
+    let stage1 = [
+        parts.rho_alpha,
+        parts.alpha,
+        parts.rho_beta,
+        parts.beta,
+        parts.cos_beta_alpha,
+    ];
+    let control = &law.control;
+    let stage2 = [
+        control.u1,
+        control.u2,
+        control.h1_g11,
+        control.gamma_dbeta_at_state,
+    ];
+    let all: Vec<ExprId> = stage1.iter().chain(&stage2).copied().collect();
+    let mut inputs = state_inputs(law, &xi);
+    inputs.extend(parameter_inputs(law));
+    let lets = Inputs(inputs).bind(arena, &mut emitter, &all);
+    let polar = emitter.emit(&stage1);
+    let names = ["rho_alpha", "alpha", "rho_beta", "beta", "cos_beta_alpha"].map(local);
+    let [rho_alpha, alpha, _, beta, cos_beta_alpha] = &names;
+    for (id, name) in stage1.iter().zip(&names) {
+        emitter.define(*id, quote!(#name));
+    }
+    let cos_m = local("cos_m");
+    emitter.define(parts.cos_m, quote!(#cos_m));
+    let law_code = emitter.emit(&stage2);
+    let (polar_bindings, polar_values) = (&polar.bindings, &polar.outputs);
+    let (law_bindings, law_values) = (&law_code.bindings, &law_code.outputs);
+    let [u1, u2, h1_g11, gamma_dbeta] = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
+    let error = quote!(::controller_core::ControlError);
+    quote! {
+        /// The control u2 (eq. 27), u1 (eq. 31) at the state `xi` (ξ).
+        ///
+        /// # Errors
+        ///
+        /// A non-finite state, ρα = 0, β ∉ Ω, α in neither Ω nor Ω′, h1 g11 = 0,
+        /// ∂γ/∂β = 0, or a non-finite result: never a NaN in place of a control.
+        pub fn control(&self, #xi: &[f64; 3])
+            -> ::core::result::Result<::controller_core::Control, #error>
+        {
+            for (index, &value) in #xi.iter().enumerate() {
+                if !value.is_finite() {
+                    return Err(#error::NonFiniteState { index, value });
+                }
+            }
+            #lets
+            #(#polar_bindings)*
+            #(let #names: f64 = #polar_values;)*
+            if !(#rho_alpha > 0.0) {
+                return Err(#error::RhoAlphaZero);
+            }
+            if !Self::OMEGA.contains(#beta) {
+                return Err(#error::BetaOutsideOmega { beta: #beta, omega: Self::OMEGA });
+            }
+            if Self::OMEGA.branch(#alpha).is_none() {
+                return Err(#error::AlphaOutsideDomain { alpha: #alpha, omega: Self::OMEGA });
+            }
+            let #cos_m: f64 = ::controller_core::math::powi(#cos_beta_alpha, self.gains.m as i32);
+            #(#law_bindings)*
+            let [#u1, #u2, #h1_g11, #gamma_dbeta]: [f64; 4] = [#(#law_values),*];
+            if #h1_g11 == 0.0 || !#h1_g11.is_finite() {
+                return Err(#error::InputGainVanishes { h1_g11: #h1_g11 });
+            }
+            if #gamma_dbeta == 0.0 {
+                return Err(#error::GammaDbetaVanishes);
+            }
+            if !(#u1.is_finite() && #u2.is_finite()) {
+                return Err(#error::NonFiniteControl { u1: #u1, u2: #u2 });
+            }
+            Ok(::controller_core::Control { u1: #u1, u2: #u2 })
+        }
+    }
+}
+
+/// The other methods: polar coordinates, vector fields, h1, h2, γ and its partials.
+fn accessors(law: &Law) -> TokenStream {
+    let xi = local("xi");
+    let parts = &law.parts;
+    let system = &law.system;
+    let state = |roots: &[ExprId], wrap: &dyn Fn(Vec<TokenStream>) -> TokenStream| {
+        let mut inputs = state_inputs(law, &xi);
+        inputs.extend(parameter_inputs(law));
+        body(law, &Inputs(inputs), roots, wrap)
+    };
+    let array = |out: Vec<TokenStream>| quote!([#(#out),*]);
+    let single = |mut out: Vec<TokenStream>| out.remove(0);
+    let polar = state(
+        &[parts.rho_alpha, parts.alpha, parts.rho_beta, parts.beta],
+        &|out| {
+            let [rho_alpha, alpha, rho_beta, beta] =
+                <[TokenStream; 4]>::try_from(out).expect("four outputs");
+            quote!(::controller_core::Polar { rho_alpha: #rho_alpha, alpha: #alpha, rho_beta: #rho_beta, beta: #beta })
+        },
+    );
+    let g1 = state(&[system.g11], &|out| {
+        let g11 = &out[0];
+        quote!([#g11, 0.0, 0.0])
+    });
+    let g2 = state(&system.g2, &array);
+    let h1 = state(&[parts.h1], &single);
+    let h2 = state(&[parts.h2], &single);
+    let angle_fn = |name: &str, root: ExprId, doc: &str| angle_function(law, name, root, doc);
+    let gamma = angle_fn("gamma", system.gamma, "The design function γ(α, β).");
+    let gamma_dalpha = angle_fn("gamma_dalpha", parts.gamma_dalpha, "∂γ/∂α.");
+    let gamma_dbeta = angle_fn("gamma_dbeta", parts.gamma_dbeta, "∂γ/∂β.");
+    let sin_over_gamma = angle_fn(
+        "sin_over_gamma",
+        parts.sin_over_gamma,
+        "sin(β − α)/γ(α, β), continued by its limit across γ = 0 (assumption A8).",
+    );
+    quote! {
+        /// The polar coordinates ρα, α, ρβ, β of the state `xi` (eqs. 6–11).
+        pub fn polar(&self, #xi: &[f64; 3]) -> ::controller_core::Polar { #polar }
+        /// The vector field g1 at ξ.
+        pub fn g1(&self, #xi: &[f64; 3]) -> [f64; 3] { #g1 }
+        /// The vector field g2 at ξ.
+        pub fn g2(&self, #xi: &[f64; 3]) -> [f64; 3] { #g2 }
+        /// h1 (eq. 14) at ξ.
+        pub fn h1(&self, #xi: &[f64; 3]) -> f64 { #h1 }
+        /// h2 (eq. 15) at ξ.
+        pub fn h2(&self, #xi: &[f64; 3]) -> f64 { #h2 }
+        /// The target ξd.
+        pub fn target(&self) -> [f64; 3] { self.target }
+        /// The gains.
+        pub fn gains(&self) -> ::controller_core::Gains { self.gains }
+        /// β0 = arg g*2(ξd).
+        pub fn beta0(&self) -> f64 { self.beta0 }
+        #gamma
+        #gamma_dalpha
+        #gamma_dbeta
+        #sin_over_gamma
+    }
+}
+
+/// A method of the two angles computing `root`.
+fn angle_function(law: &Law, name: &str, root: ExprId, doc: &str) -> TokenStream {
+    let (alpha, beta) = (local("alpha"), local("beta"));
+    let inputs = Inputs(vec![
+        (law.system.alpha, alpha.clone(), None),
+        (law.system.beta, beta.clone(), None),
+    ]);
+    let code = body(law, &inputs, &[root], |mut out| out.remove(0));
+    let name = Ident::new(name, Span::call_site());
+    quote! {
+        #[doc = #doc]
+        pub fn #name(&self, #alpha: f64, #beta: f64) -> f64 { #code }
+    }
+}

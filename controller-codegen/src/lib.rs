@@ -1,0 +1,57 @@
+//! The front end and code generator behind `polar_controller!`, as a library, so it can be
+//! tested, fuzzed and benchmarked outside a macro expansion.
+//!
+//! The stages, one module each: [`ast`] parses the tokens; `spec` resolves the keys;
+//! `lower` turns the expressions into `controller-symbolic` nodes and checks what can be
+//! decided symbolically; `derive` derives the polar representation, h1, h2, the partials
+//! of γ and the law (27), (31); `expand` and `docs` emit the struct. Every stage reports
+//! all of its errors, each at the user's token.
+
+pub mod ast;
+mod derive;
+mod docs;
+mod errors;
+mod expand;
+mod lower;
+mod spec;
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+/// Expands a `polar_controller!` block: the generated items, or compile errors spanned
+/// at the user's tokens (with a stub struct, so one mistake is not followed by a cascade
+/// of "cannot find type" errors). Never panics.
+pub fn polar_controller(input: TokenStream) -> TokenStream {
+    let declaration: ast::Declaration = match syn::parse2(input) {
+        Ok(declaration) => declaration,
+        Err(error) => return error.to_compile_error(),
+    };
+    match expand(&declaration) {
+        Ok(items) => items,
+        Err(error) => fallback(&declaration, &error),
+    }
+}
+
+/// The items for a parsed declaration.
+fn expand(declaration: &ast::Declaration) -> syn::Result<TokenStream> {
+    let spec = spec::resolve(declaration)?;
+    let system = lower::lower(&spec)?;
+    let law = derive::derive(system);
+    Ok(expand::items(
+        &law,
+        &declaration.attrs,
+        &declaration.vis,
+        &declaration.name,
+    ))
+}
+
+/// The errors, and a unit struct of the declared name in place of the system.
+fn fallback(declaration: &ast::Declaration, error: &syn::Error) -> TokenStream {
+    let errors = error.to_compile_error();
+    let (attrs, vis, name) = (&declaration.attrs, &declaration.vis, &declaration.name);
+    quote! {
+        #errors
+        #(#attrs)*
+        #vis struct #name;
+    }
+}

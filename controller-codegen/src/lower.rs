@@ -1,0 +1,250 @@
+//! Lowering: the user's expressions into the expression engine, names resolved, constants
+//! evaluated, and the rules that can be decided symbolically checked.
+
+use std::f64::consts::PI;
+
+use controller_symbolic::{parse_expr, Arena, ExprId, Scope};
+use quote::ToTokens;
+use syn::Expr;
+
+use crate::errors::Errors;
+use crate::spec::Spec;
+
+/// Names the generated law uses for its own quantities; a state or an angle may not take
+/// them, so the documentation of the law is unambiguous.
+const RESERVED: [&str; 7] = ["k1", "k2", "c", "beta0", "rho_alpha", "rho_beta", "cos_m"];
+
+/// A declaration in symbolic form.
+pub(crate) struct System {
+    pub(crate) arena: Arena,
+    /// The state variables ξ1, ξ2, ξ3.
+    pub(crate) state: [ExprId; 3],
+    /// The target variables ξd1, ξd2, ξd3 (named `<state>_d`).
+    pub(crate) target: [ExprId; 3],
+    /// g11 (g12 = g13 = 0 is checked).
+    pub(crate) g11: ExprId,
+    /// g2 = [g21, g22, g23].
+    pub(crate) g2: [ExprId; 3],
+    /// The angle variables α, β, named as the user's closure parameters.
+    pub(crate) alpha: ExprId,
+    pub(crate) beta: ExprId,
+    /// γ(α, β).
+    pub(crate) gamma: ExprId,
+    /// Ω = (lo, hi).
+    pub(crate) omega: (f64, f64),
+    /// The region the generated tests sample: target and one range per component.
+    pub(crate) check: Option<([f64; 3], [(f64, f64); 3])>,
+}
+
+/// Lowers `spec`, reporting every error of this stage at once.
+pub(crate) fn lower(spec: &Spec<'_>) -> syn::Result<System> {
+    let mut errors = Errors::default();
+    check_names(spec, &mut errors);
+    let mut arena = Arena::new();
+    let names: [String; 3] = spec.state.map(ToString::to_string);
+    let state_scope = Scope::variables(&mut arena, &names.each_ref().map(String::as_str));
+    let state = names.each_ref().map(|name| arena.var(name));
+    let target = names.each_ref().map(|name| arena.var(&format!("{name}_d")));
+    let mut parse = |expr: &Expr, scope: &Scope, errors: &mut Errors| {
+        errors.take(parse_expr(&mut arena, scope, expr))
+    };
+    let g1 = spec.g1.map(|e| parse(e, &state_scope, &mut errors));
+    let g2 = spec.g2.map(|e| parse(e, &state_scope, &mut errors));
+    let angle_names = [spec.gamma.alpha.to_string(), spec.gamma.beta.to_string()];
+    let angle_scope = Scope::variables(&mut arena, &[&angle_names[0], &angle_names[1]]);
+    let gamma = errors.take(parse_expr(&mut arena, &angle_scope, spec.gamma.body));
+    let omega = omega(&mut arena, spec, &mut errors);
+    let check = spec.check.as_ref().map(|check| {
+        let target = check
+            .target
+            .map(|e| constant(&mut arena, e, "`check` target", &mut errors));
+        let region = check
+            .region
+            .map(|(lo, hi)| range(&mut arena, lo, hi, &mut errors));
+        (target, region)
+    });
+    let alpha = angle_scope.get(&angle_names[0]).expect("bound above");
+    let beta = angle_scope.get(&angle_names[1]).expect("bound above");
+    let (
+        [Some(g11), Some(g12), Some(g13)],
+        [Some(g21), Some(g22), Some(g23)],
+        Some(gamma),
+        Some(omega),
+    ) = (g1, g2, gamma, omega)
+    else {
+        return Err(errors
+            .finish(())
+            .expect_err("a failed parse records an error"));
+    };
+    let system = System {
+        arena,
+        state,
+        target,
+        g11,
+        g2: [g21, g22, g23],
+        alpha,
+        beta,
+        gamma,
+        omega,
+        check: check.and_then(|(target, region)| Some((lift(target)?, lift(region)?))),
+    };
+    check_fields(spec, &system, [g12, g13], &mut errors);
+    errors.finish(system)
+}
+
+/// `[Some(a), Some(b), Some(c)]` as `Some([a, b, c])`.
+fn lift<T: Copy>(values: [Option<T>; 3]) -> Option<[T; 3]> {
+    Some([values[0]?, values[1]?, values[2]?])
+}
+
+/// Names: no reserved name, no angle named like a state, no target name taken.
+fn check_names(spec: &Spec<'_>, errors: &mut Errors) {
+    let states: Vec<String> = spec.state.iter().map(ToString::to_string).collect();
+    for name in spec
+        .state
+        .iter()
+        .chain([&spec.gamma.alpha, &spec.gamma.beta])
+    {
+        if RESERVED.contains(&name.to_string().as_str()) {
+            errors.at(
+                name,
+                format_args!("`{name}` is reserved for the generated law; choose another name"),
+            );
+        }
+    }
+    for angle in [spec.gamma.alpha, spec.gamma.beta] {
+        if states.contains(&angle.to_string()) {
+            errors.at(
+                angle,
+                format_args!("the angle `{angle}` has the name of a state; choose another name"),
+            );
+        }
+    }
+    for name in spec.state {
+        if states.contains(&format!("{name}_d")) {
+            errors.at(
+                name,
+                format_args!("`{name}_d` names the target of `{name}`; rename that state"),
+            );
+        }
+    }
+}
+
+/// The rules on g1, g2 and γ that hold or fail symbolically.
+fn check_fields(spec: &Spec<'_>, system: &System, g1_rest: [ExprId; 2], errors: &mut Errors) {
+    let arena = &system.arena;
+    // g1 = [g11, 0, 0] (eq. 2): the first input acts on x1 alone
+    for (value, written) in g1_rest.iter().zip(&spec.g1[1..]) {
+        if arena.as_constant(*value) != Some(0.0) {
+            errors.at(
+                written,
+                "`g1` must have the form `[g11, 0, 0]`: this entry must be 0",
+            );
+        }
+    }
+    // A3: |g11| > 0, e.g. `g1: [0, 0, 0]` fails
+    if arena.as_constant(system.g11) == Some(0.0) {
+        errors.at(
+            spec.g1[0],
+            "`g11` is identically zero, but assumption A3 requires |g11| > 0",
+        );
+    }
+    // A3: ‖g*2‖ > 0, e.g. `g2: [1, 0, 0]` fails
+    if system.g2[1..]
+        .iter()
+        .all(|&g| arena.as_constant(g) == Some(0.0))
+    {
+        errors.at(
+            spec.g2[1],
+            "`g22` and `g23` are identically zero, but assumption A3 requires ‖g*2‖ > 0",
+        );
+    }
+    check_a4(spec, system, errors);
+    check_gamma_depends(spec, system, errors);
+}
+
+/// A4: ∂g*2/∂x1 ≠ 0, e.g. `g2: [0, 1, xi2]` fails: g*2 must depend on the first state.
+fn check_a4(spec: &Spec<'_>, system: &System, errors: &mut Errors) {
+    let xi1 = system.arena.as_var(system.state[0]).expect("a variable");
+    if !system.g2[1..]
+        .iter()
+        .any(|&g| system.arena.depends_on(g, xi1))
+    {
+        let message = format!(
+            "neither `g22` nor `g23` depends on `{}`, but assumption A4 requires ∂g*2/∂x1 ≠ 0",
+            spec.state[0]
+        );
+        errors.at(spec.g2[2], message);
+    }
+}
+
+/// γ must depend on both angles, e.g. `|alpha, beta| tan(beta)` fails.
+fn check_gamma_depends(spec: &Spec<'_>, system: &System, errors: &mut Errors) {
+    let arena = &system.arena;
+    for (var, name) in [
+        (system.alpha, spec.gamma.alpha),
+        (system.beta, spec.gamma.beta),
+    ] {
+        let symbol = arena.as_var(var).expect("a variable");
+        if !arena.depends_on(system.gamma, symbol) {
+            errors.at(
+                name,
+                format_args!("`gamma` does not depend on `{name}`; it must depend on both angles"),
+            );
+        }
+    }
+}
+
+/// `omega: (lo, hi)`: constants with −π ≤ lo < hi ≤ π.
+fn omega(arena: &mut Arena, spec: &Spec<'_>, errors: &mut Errors) -> Option<(f64, f64)> {
+    let [lo_expr, hi_expr] = spec.omega.0;
+    let lo = constant(arena, lo_expr, "`omega` bound", errors);
+    let hi = constant(arena, hi_expr, "`omega` bound", errors);
+    let (lo, hi) = (lo?, hi?);
+    let mut valid = true;
+    for (value, written) in [(lo, lo_expr), (hi, hi_expr)] {
+        if !(-PI..=PI).contains(&value) {
+            errors.at(
+                written,
+                format_args!("`omega` must lie inside (−π, π], but this bound is {value}"),
+            );
+            valid = false;
+        }
+    }
+    if lo >= hi {
+        errors.at(
+            spec.omega.1,
+            format_args!("`omega` must be an interval (lo, hi) with lo < hi, found ({lo}, {hi})"),
+        );
+        valid = false;
+    }
+    valid.then_some((lo, hi))
+}
+
+/// The value of a constant expression (no names but the `std::f64::consts`).
+fn constant(arena: &mut Arena, expr: &Expr, what: &str, errors: &mut Errors) -> Option<f64> {
+    let id = errors.take(parse_expr(arena, &Scope::new(), expr))?;
+    match arena.as_constant(id) {
+        Some(value) if value.is_finite() => Some(value),
+        _ => {
+            errors.at(expr, format_args!("{what} must be a finite number"));
+            None
+        }
+    }
+}
+
+/// A region range `lo..hi` with constants lo < hi.
+fn range(arena: &mut Arena, lo: &Expr, hi: &Expr, errors: &mut Errors) -> Option<(f64, f64)> {
+    let a = constant(arena, lo, "a `region` bound", errors);
+    let b = constant(arena, hi, "a `region` bound", errors);
+    let (a, b) = (a?, b?);
+    if a >= b {
+        let both = quote::quote!(#lo .. #hi);
+        errors.at(
+            both.into_token_stream(),
+            format_args!("a `region` range must have lo < hi, found {a}..{b}"),
+        );
+        return None;
+    }
+    Some((a, b))
+}

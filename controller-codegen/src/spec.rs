@@ -1,0 +1,288 @@
+//! Resolving keys: the entries of a declaration into the fields of a system, each value
+//! checked for its shape (three names, three expressions, a two-argument closure, …).
+
+use syn::{Expr, ExprRange, Ident, Pat};
+
+use crate::ast::{Declaration, Entry, Value};
+use crate::errors::Errors;
+
+/// The keys of a declaration, in documentation order.
+const KEYS: [&str; 6] = ["state", "g1", "g2", "gamma", "omega", "check"];
+
+/// The keys of the `check` block.
+const CHECK_KEYS: [&str; 2] = ["target", "region"];
+
+/// A declaration with every key resolved; the expressions are still the user's syntax.
+pub(crate) struct Spec<'a> {
+    /// The state names ξ1, ξ2, ξ3.
+    pub(crate) state: [&'a Ident; 3],
+    /// g1 = [g11, g12, g13] as written (g12, g13 must be zero).
+    pub(crate) g1: [&'a Expr; 3],
+    /// g2 = [g21, g22, g23] as written.
+    pub(crate) g2: [&'a Expr; 3],
+    /// The design function γ(α, β).
+    pub(crate) gamma: Gamma<'a>,
+    /// Ω = (lo, hi) as written, and the tuple for spans.
+    pub(crate) omega: ([&'a Expr; 2], &'a Expr),
+    /// The region the generated tests sample, if declared.
+    pub(crate) check: Option<Check<'a>>,
+}
+
+/// `gamma: |alpha, beta| body`.
+pub(crate) struct Gamma<'a> {
+    pub(crate) alpha: &'a Ident,
+    pub(crate) beta: &'a Ident,
+    pub(crate) body: &'a Expr,
+}
+
+/// `check: { target: [..], region: [a..b, ..] }`.
+pub(crate) struct Check<'a> {
+    pub(crate) target: [&'a Expr; 3],
+    pub(crate) region: [(&'a Expr, &'a Expr); 3],
+}
+
+/// Resolves the keys of `decl`, reporting unknown, duplicate and missing keys and values
+/// of the wrong shape, all at once.
+pub(crate) fn resolve(decl: &Declaration) -> syn::Result<Spec<'_>> {
+    let mut errors = Errors::default();
+    let entries = index_entries(&decl.entries, &KEYS, "", &mut errors);
+    let missing = |key: &str, errors: &mut Errors| {
+        errors.at(
+            &decl.name,
+            format_args!("missing key `{key}` in `{}`", decl.name),
+        );
+    };
+    let field = |key: &str, errors: &mut Errors| {
+        let entry = entries.iter().find(|e| e.key == key);
+        if entry.is_none() {
+            missing(key, errors);
+        }
+        entry.copied()
+    };
+    let state = field("state", &mut errors).and_then(|e| state_names(e, &mut errors));
+    let g1 = field("g1", &mut errors).and_then(|e| triple(e, &mut errors));
+    let g2 = field("g2", &mut errors).and_then(|e| triple(e, &mut errors));
+    let gamma = field("gamma", &mut errors).and_then(|e| gamma(e, &mut errors));
+    let omega = field("omega", &mut errors).and_then(|e| omega(e, &mut errors));
+    let check = entries
+        .iter()
+        .find(|e| e.key == "check")
+        .map(|e| check(e, &mut errors));
+    match (state, g1, g2, gamma, omega, check) {
+        (
+            Some(state),
+            Some(g1),
+            Some(g2),
+            Some(gamma),
+            Some(omega),
+            check @ (None | Some(Some(_))),
+        ) => errors.finish(Spec {
+            state,
+            g1,
+            g2,
+            gamma,
+            omega,
+            check: check.flatten(),
+        }),
+        _ => Err(errors
+            .finish(())
+            .expect_err("a missing field records an error")),
+    }
+}
+
+/// The entries by key, reporting unknown and repeated keys.
+fn index_entries<'a>(
+    entries: &'a [Entry],
+    keys: &[&str],
+    context: &str,
+    errors: &mut Errors,
+) -> Vec<&'a Entry> {
+    let mut seen: Vec<&Entry> = Vec::new();
+    for entry in entries {
+        let key = entry.key.to_string();
+        if !keys.contains(&key.as_str()) {
+            let expected: Vec<String> = keys.iter().map(|k| format!("`{k}`")).collect();
+            errors.at(
+                &entry.key,
+                format_args!(
+                    "unknown key `{key}`{context}; expected one of {}",
+                    expected.join(", ")
+                ),
+            );
+        } else if seen.iter().any(|e| e.key == key) {
+            errors.at(&entry.key, format_args!("duplicate key `{key}`{context}"));
+        } else {
+            seen.push(entry);
+        }
+    }
+    seen
+}
+
+/// The expression of an entry, or an error if it is a block.
+fn expr<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<&'a Expr> {
+    match &entry.value {
+        Value::Expr(expr) => Some(expr),
+        Value::Block(_, span) => {
+            errors.at_span(
+                *span,
+                format_args!("`{}` takes an expression, not a block", entry.key),
+            );
+            None
+        }
+    }
+}
+
+/// `[a, b, c]`: exactly three elements.
+fn three_elements<'a>(entry: &'a Entry, what: &str, errors: &mut Errors) -> Option<[&'a Expr; 3]> {
+    let value = expr(entry, errors)?;
+    let Expr::Array(array) = value else {
+        errors.at(
+            value,
+            format_args!("`{}` must be a list of three {what}", entry.key),
+        );
+        return None;
+    };
+    let elements: Vec<&Expr> = array.elems.iter().collect();
+    match <[&Expr; 3]>::try_from(elements) {
+        Ok(three) => Some(three),
+        Err(elements) => {
+            let message = format!(
+                "`{}` must be a list of three {what}, found {}",
+                entry.key,
+                elements.len()
+            );
+            errors.at(value, message);
+            None
+        }
+    }
+}
+
+/// `state: [x1, x2, x3]`: three distinct names.
+fn state_names<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<[&'a Ident; 3]> {
+    let elements = three_elements(entry, "names", errors)?;
+    let mut names = Vec::with_capacity(3);
+    for element in elements {
+        match name_of(element) {
+            Some(name) if names.contains(&name) => {
+                errors.at(name, format_args!("state name `{name}` is repeated"));
+            }
+            Some(name) => names.push(name),
+            None => errors.at(element, "a state must be a plain name, e.g. `xi1`"),
+        }
+    }
+    <[&Ident; 3]>::try_from(names).ok()
+}
+
+/// The identifier of a path expression that is one plain name.
+fn name_of(expr: &Expr) -> Option<&Ident> {
+    match expr {
+        Expr::Path(path) if path.qself.is_none() && path.attrs.is_empty() => path.path.get_ident(),
+        _ => None,
+    }
+}
+
+fn triple<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<[&'a Expr; 3]> {
+    three_elements(entry, "expressions", errors)
+}
+
+/// `gamma: |alpha, beta| body`.
+fn gamma<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<Gamma<'a>> {
+    let value = expr(entry, errors)?;
+    let Expr::Closure(closure) = value else {
+        errors.at(value, "`gamma` must be a closure of the two angles, e.g. `|alpha, beta| tan(beta) - tan(alpha)`");
+        return None;
+    };
+    let names: Vec<Option<&Ident>> = closure.inputs.iter().map(closure_parameter).collect();
+    match names.as_slice() {
+        [Some(alpha), Some(beta)] if alpha != beta => Some(Gamma {
+            alpha,
+            beta,
+            body: &closure.body,
+        }),
+        [Some(alpha), Some(_)] => {
+            errors.at(
+                &closure.inputs,
+                format_args!("the parameters of `gamma` must differ, both are `{alpha}`"),
+            );
+            None
+        }
+        _ => {
+            let message = "`gamma` takes two plain parameters, the angles α and β: `|alpha, beta|`";
+            errors.at(&closure.inputs, message);
+            None
+        }
+    }
+}
+
+fn closure_parameter(pat: &Pat) -> Option<&Ident> {
+    match pat {
+        Pat::Ident(ident) if ident.by_ref.is_none() && ident.subpat.is_none() => Some(&ident.ident),
+        Pat::Type(typed) => closure_parameter(&typed.pat),
+        _ => None,
+    }
+}
+
+/// `omega: (lo, hi)`.
+fn omega<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<([&'a Expr; 2], &'a Expr)> {
+    let value = expr(entry, errors)?;
+    match value {
+        Expr::Tuple(tuple) if tuple.elems.len() == 2 => {
+            Some(([&tuple.elems[0], &tuple.elems[1]], value))
+        }
+        _ => {
+            errors.at(
+                value,
+                "`omega` must be an open interval `(lo, hi)`, e.g. `(-PI / 2, PI / 2)`",
+            );
+            None
+        }
+    }
+}
+
+/// `check: { target: [..], region: [a..b, ..] }`.
+fn check<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<Check<'a>> {
+    let Value::Block(entries, span) = &entry.value else {
+        let message = "`check` must be a block `{ target: [..], region: [a..b, c..d, e..f] }`";
+        let value = expr(entry, errors)?;
+        errors.at(value, message);
+        return None;
+    };
+    let entries = index_entries(entries, &CHECK_KEYS, " in `check`", errors);
+    let find = |key: &str, errors: &mut Errors| {
+        let found = entries.iter().find(|e| e.key == key).copied();
+        if found.is_none() {
+            errors.at_span(*span, format_args!("missing key `{key}` in `check`"));
+        }
+        found
+    };
+    let target = find("target", errors).and_then(|e| triple(e, errors));
+    let region = find("region", errors).and_then(|e| region(e, errors));
+    Some(Check {
+        target: target?,
+        region: region?,
+    })
+}
+
+/// `region: [a..b, c..d, e..f]`.
+fn region<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<[(&'a Expr, &'a Expr); 3]> {
+    let elements = three_elements(entry, "ranges `lo..hi`", errors)?;
+    let ranges: Vec<Option<(&Expr, &Expr)>> = elements
+        .iter()
+        .map(|element| match element {
+            Expr::Range(ExprRange {
+                start: Some(lo),
+                end: Some(hi),
+                ..
+            }) => Some((&**lo, &**hi)),
+            other => {
+                errors.at(
+                    other,
+                    "a `region` entry must be a range `lo..hi` with both ends",
+                );
+                None
+            }
+        })
+        .collect();
+    let ranges: Option<Vec<(&Expr, &Expr)>> = ranges.into_iter().collect();
+    <[(&Expr, &Expr); 3]>::try_from(ranges?).ok()
+}
