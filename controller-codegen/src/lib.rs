@@ -32,6 +32,12 @@ pub fn polar_controller(input: TokenStream) -> TokenStream {
     }
 }
 
+/// The generated items, or every error found (iterate the `syn::Error` for each one,
+/// with its span).
+pub fn try_expand(input: TokenStream) -> syn::Result<TokenStream> {
+    expand(&syn::parse2(input)?)
+}
+
 /// The items for a parsed declaration.
 fn expand(declaration: &ast::Declaration) -> syn::Result<TokenStream> {
     let spec = spec::resolve(declaration)?;

@@ -1,0 +1,45 @@
+//! Expansion snapshots: the code generated for the paper's systems, as declared in the
+//! `systems` crate, parses and is committed, so any change to emission shows in review
+//! (`cargo insta review`, or `INSTA_UPDATE=always` to accept).
+
+use proc_macro2::TokenStream;
+use quote::ToTokens;
+
+/// The body of the `polar_controller!` invocation in `systems/src/lib.rs` that declares
+/// `name`.
+fn declaration(name: &str) -> TokenStream {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../systems/src/lib.rs");
+    let source = std::fs::read_to_string(path).expect("the systems crate");
+    let file = syn::parse_file(&source).expect("systems/src/lib.rs parses");
+    file.items
+        .into_iter()
+        .filter_map(|item| match item {
+            syn::Item::Macro(item) if item.mac.path.is_ident("polar_controller") => {
+                Some(item.mac.tokens)
+            }
+            _ => None,
+        })
+        .find(|tokens| tokens.to_string().contains(&format!("struct {name}")))
+        .unwrap_or_else(|| panic!("no declaration of {name}"))
+}
+
+fn expand(name: &str) -> syn::File {
+    let expanded = controller_codegen::polar_controller(declaration(name));
+    syn::parse2(expanded).expect("the expansion parses as Rust items")
+}
+
+#[test]
+fn system_a_expansion() {
+    insta::assert_snapshot!("system_a", prettyplease::unparse(&expand("SystemA")));
+}
+
+#[test]
+fn system_b_expansion_parses_and_has_no_errors() {
+    let file = expand("SystemB");
+    let text = file.to_token_stream().to_string();
+    assert!(!text.contains("compile_error"), "{text}");
+    assert!(
+        file.items.len() >= 3,
+        "a struct, its methods and the trait impl"
+    );
+}
