@@ -50,7 +50,7 @@ pub struct Entry {
 /// The value of an entry.
 pub enum Value {
     /// Any Rust expression: `[…]`, `|a, b| …`, `(lo, hi)`.
-    Expr(Expr),
+    Expr(Box<Expr>),
     /// A braced list of entries: the `check` block.
     Block(Vec<Entry>, Span),
 }
@@ -90,7 +90,7 @@ impl Parse for Entry {
             let brace = braced!(content in input);
             Value::Block(parse_entries(&content)?, brace.span.join())
         } else {
-            Value::Expr(input.parse()?)
+            Value::Expr(Box::new(input.parse()?))
         };
         Ok(Entry { key, value })
     }

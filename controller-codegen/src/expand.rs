@@ -5,6 +5,7 @@ use controller_symbolic::{Arena, Emitter, ExprId, MathPath};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
+use crate::assumptions;
 use crate::derive::Law;
 use crate::docs;
 
@@ -25,7 +26,13 @@ pub(crate) fn items(
     let control = control(law);
     let accessors = accessors(law);
     let (lo, hi) = law.system.omega;
+    let tests = law
+        .system
+        .check
+        .map(|check| assumptions::test_module(name, check));
     quote! {
+        #tests
+
         #(#attrs)*
         #docs
         #[derive(Clone, Copy, Debug, PartialEq)]

@@ -7,6 +7,7 @@
 //! of γ and the law (27), (31); `expand` and `docs` emit the struct. Every stage reports
 //! all of its errors, each at the user's token.
 
+mod assumptions;
 pub mod ast;
 mod derive;
 mod docs;

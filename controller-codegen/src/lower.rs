@@ -32,8 +32,15 @@ pub(crate) struct System {
     pub(crate) gamma: ExprId,
     /// Ω = (lo, hi).
     pub(crate) omega: (f64, f64),
-    /// The region the generated tests sample: target and one range per component.
-    pub(crate) check: Option<([f64; 3], [(f64, f64); 3])>,
+    /// Where the generated tests check the assumptions, if declared.
+    pub(crate) check: Option<CheckRegion>,
+}
+
+/// The `check` block: a target and one `(lo, hi)` range per state component.
+#[derive(Clone, Copy)]
+pub(crate) struct CheckRegion {
+    pub(crate) target: [f64; 3],
+    pub(crate) region: [(f64, f64); 3],
 }
 
 /// Lowers `spec`, reporting every error of this stage at once.
@@ -86,7 +93,12 @@ pub(crate) fn lower(spec: &Spec<'_>) -> syn::Result<System> {
         beta,
         gamma,
         omega,
-        check: check.and_then(|(target, region)| Some((lift(target)?, lift(region)?))),
+        check: check.and_then(|(target, region)| {
+            Some(CheckRegion {
+                target: lift(target)?,
+                region: lift(region)?,
+            })
+        }),
     };
     check_fields(spec, &system, [g12, g13], &mut errors);
     errors.finish(system)

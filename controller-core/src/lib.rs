@@ -6,6 +6,8 @@
 //! - [`Gains`], [`Control`], [`Polar`], and the typed errors [`ConfigError`] and
 //!   [`ControlError`];
 //! - [`angle`]: `arg`, ⊕, ⊖ and the interval Ω with its opposite Ω′;
+//! - [`check`] (with `std`): the numerical checks of assumptions A3–A8 and of the closed-loop
+//!   identities (28), (30), (35) that the generated tests call;
 //! - [`math`]: every elementary function generated code calls, so the same code can target
 //!   `std` or a no-std math library.
 //!
@@ -22,6 +24,8 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 
 pub mod angle;
+#[cfg(feature = "std")]
+pub mod check;
 mod control;
 mod error;
 mod gains;

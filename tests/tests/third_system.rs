@@ -1,0 +1,89 @@
+//! Declaring a new system works beyond the paper's two: a system with a state-dependent
+//! g11, g21 ≠ 0 and h2 ≠ 0, whose generated assumption tests run in this test binary
+//! (module `skewed_chain_assumptions`), and whose law satisfies the Lyapunov identity
+//! V̇2 = −c k1 γ² (eq. 35) along the true closed loop.
+
+use controller_core::{check, Gains, PolarSystem};
+use controller_macros::polar_controller;
+
+polar_controller! {
+    /// A chained system with a skewed second field and a varying first one.
+    pub struct SkewedChain {
+        state: [q1, q2, q3],
+        g1: [2 + sin(q2), 0, 0],
+        g2: [0.5 * q3, 1 + 0.1 * q3.powi(2), q1 + 0.2 * q2],
+        gamma: |a, b| tan(b) - tan(a),
+        omega: (-FRAC_PI_2, FRAC_PI_2),
+        check: { target: [1, 0.5, 1], region: [-1..3, -1.5..2.5, -1..3] },
+    }
+}
+
+const TARGET: [f64; 3] = [1.0, 0.5, 1.0];
+const REGION: check::Region = check::Region::new([(-1.0, 3.0), (-1.5, 2.5), (-1.0, 3.0)]);
+
+fn system() -> SkewedChain {
+    SkewedChain::new(TARGET, Gains::PAPER).unwrap()
+}
+
+#[test]
+fn the_declared_fields_are_state_dependent() {
+    let s = system();
+    let xi = [0.3, 1.2, -0.4];
+    assert!((s.g1(&xi)[0] - (2.0 + 1.2f64.sin())).abs() < 1e-15);
+    assert!(s.g2(&xi)[0] != 0.0);
+    assert!(s.h2(&xi).abs() > 1e-3, "h2 = {}", s.h2(&xi));
+}
+
+#[test]
+fn h2_matches_eq_15_by_hand() {
+    // g22 = 1 + 0.1 q3², g23 = q1 + 0.2 q2: ∂g*2/∂x* = [[0, 0.2 q3], [0.2, 0]], so
+    // b = [0.2 q3 g23, 0.2 g22] and h2 = (g22 b2 − g23 b1) / ρβ² = 0.2 (g22² − q3 g23²) / ρβ²
+    let s = system();
+    for xi in REGION.samples(50) {
+        let (g22, g23) = (1.0 + 0.1 * xi[2] * xi[2], xi[0] + 0.2 * xi[1]);
+        let expected = 0.2 * (g22 * g22 - xi[2] * g23 * g23) / (g22 * g22 + g23 * g23);
+        assert!(
+            (s.h2(&xi) - expected).abs() <= 1e-13 * expected.abs().max(1.0),
+            "{xi:?}"
+        );
+    }
+}
+
+#[test]
+fn the_lyapunov_identity_holds_along_the_closed_loop() {
+    let report =
+        check::lyapunov_identity(&system(), &REGION, 4000).unwrap_or_else(|v| panic!("{v}"));
+    println!("{report}");
+}
+
+#[test]
+fn the_closed_loop_converges() {
+    // a plain RK4 run from a state inside Ω: the errors shrink
+    let s = system();
+    let mut xi = [0.2, 1.5, 2.0];
+    let error = |xi: &[f64; 3]| {
+        (0..3)
+            .map(|i| (xi[i] - TARGET[i]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let start = error(&xi);
+    let field = |xi: &[f64; 3]| {
+        let u = s.control(xi).unwrap();
+        let (g1, g2) = (s.g1(xi), s.g2(xi));
+        [0, 1, 2].map(|i| g1[i] * u.u1 + g2[i] * u.u2)
+    };
+    let dt = 1e-3;
+    for _ in 0..20_000 {
+        let k1 = field(&xi);
+        let k2 = field(&[0, 1, 2].map(|i| xi[i] + 0.5 * dt * k1[i]));
+        let k3 = field(&[0, 1, 2].map(|i| xi[i] + 0.5 * dt * k2[i]));
+        let k4 = field(&[0, 1, 2].map(|i| xi[i] + dt * k3[i]));
+        xi = [0, 1, 2].map(|i| xi[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+    }
+    assert!(
+        error(&xi) < 1e-3 * start,
+        "‖x‖ went from {start} to {}",
+        error(&xi)
+    );
+}
