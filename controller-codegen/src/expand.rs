@@ -42,6 +42,8 @@ pub(crate) fn items(
             beta0: f64,
         }
 
+        // the constants are the declaration's, evaluated: a bound of π/2 is written out
+        #[allow(clippy::approx_constant)]
         impl #name {
             /// The design interval Ω of β, as declared.
             pub const OMEGA: ::controller_core::angle::Omega =
@@ -225,7 +227,8 @@ fn control(law: &Law) -> TokenStream {
     let law_code = emitter.emit(&stage2);
     let (polar_bindings, polar_values) = (&polar.bindings, &polar.outputs);
     let (law_bindings, law_values) = (&law_code.bindings, &law_code.outputs);
-    let [u1, u2, h1_g11, gamma_dbeta] = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
+    let law_names = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
+    let [u1, u2, h1_g11, gamma_dbeta] = &law_names;
     let error = quote!(::controller_core::ControlError);
     quote! {
         /// The control u2 (eq. 27), u1 (eq. 31) at the state `xi` (ξ).
@@ -256,7 +259,7 @@ fn control(law: &Law) -> TokenStream {
             }
             let #cos_m: f64 = ::controller_core::math::powi(#cos_beta_alpha, self.gains.m as i32);
             #(#law_bindings)*
-            let [#u1, #u2, #h1_g11, #gamma_dbeta]: [f64; 4] = [#(#law_values),*];
+            #(let #law_names: f64 = #law_values;)*
             if #h1_g11 == 0.0 || !#h1_g11.is_finite() {
                 return Err(#error::InputGainVanishes { h1_g11: #h1_g11 });
             }
@@ -281,7 +284,13 @@ fn accessors(law: &Law) -> TokenStream {
         inputs.extend(parameter_inputs(law));
         body(law, &Inputs(inputs), roots, wrap)
     };
-    let array = |out: Vec<TokenStream>| quote!([#(#out),*]);
+    let array = |out: Vec<TokenStream>| {
+        // bound first: an array literal of long expressions trips `possible_missing_comma`
+        let names: Vec<Ident> = (0..out.len())
+            .map(|i| format_ident!("g2_{}", i, span = Span::mixed_site()))
+            .collect();
+        quote!(#(let #names: f64 = #out;)* [#(#names),*])
+    };
     let single = |mut out: Vec<TokenStream>| out.remove(0);
     let polar = state(
         &[parts.rho_alpha, parts.alpha, parts.rho_beta, parts.beta],

@@ -3,7 +3,7 @@
 //! (module `skewed_chain_assumptions`), and whose law satisfies the Lyapunov identity
 //! V̇2 = −c k1 γ² (eq. 35) along the true closed loop.
 
-use controller_core::{check, Gains, PolarSystem};
+use controller_core::{check, Gains};
 use controller_macros::polar_controller;
 
 polar_controller! {
