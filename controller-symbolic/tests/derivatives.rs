@@ -3,10 +3,23 @@
 use controller_symbolic::{Arena, ExprId, Func, Func2, Symbol};
 use proptest::prelude::*;
 
-/// The fourth-order central difference `(f(x−2h) − 8f(x−h) + 8f(x+h) − f(x+2h)) / 12h`.
+/// The fourth-order central difference `(f(x−2h) − 8f(x−h) + 8f(x+h) − f(x+2h)) / 12h`,
+/// with `h` halved until two successive estimates agree (fast-varying compositions need a
+/// smaller step than slow ones; each halving cuts the truncation error sixteenfold).
 fn central_difference(f: impl Fn(f64) -> f64, x: f64) -> f64 {
-    let h = 1e-3 * x.abs().max(1.0);
-    (f(x - 2.0 * h) - 8.0 * f(x - h) + 8.0 * f(x + h) - f(x + 2.0 * h)) / (12.0 * h)
+    let estimate =
+        |h: f64| (f(x - 2.0 * h) - 8.0 * f(x - h) + 8.0 * f(x + h) - f(x + 2.0 * h)) / (12.0 * h);
+    let mut h = 1e-2 * x.abs().max(1.0);
+    let mut previous = estimate(h);
+    for _ in 0..10 {
+        h /= 2.0;
+        let next = estimate(h);
+        if (next - previous).abs() <= 1e-9 * next.abs().max(1.0) {
+            return next;
+        }
+        previous = next;
+    }
+    previous
 }
 
 /// Checks `∂expr/∂var` at `point` against the finite difference along `var`, to 1e-6
