@@ -78,9 +78,12 @@ pub(crate) fn items(
     }
 }
 
-/// The values a generated function starts from: each input variable, its local name,
-/// and the tokens that give its value (none for a parameter of that name).
-struct Inputs(Vec<(ExprId, Ident, Option<TokenStream>)>);
+/// An input of a generated function: its variable, its local name, and the tokens that
+/// give its value (none for a parameter of that name).
+type Input = (ExprId, Ident, Option<TokenStream>);
+
+/// The inputs of a generated function.
+struct Inputs(Vec<Input>);
 
 impl Inputs {
     /// `let` bindings for the inputs the `roots` use (so no binding goes unused), each
@@ -98,36 +101,31 @@ impl Inputs {
     }
 }
 
-/// The state ξ of the parameter `xi`.
-fn state_inputs(law: &Law, xi: &Ident) -> Vec<(ExprId, Ident, Option<TokenStream>)> {
+/// The three components `vars`, named `<prefix>_<i>`, read from `source[i]`.
+fn components(vars: [ExprId; 3], prefix: &str, source: &TokenStream) -> Vec<Input> {
     (0..3)
         .map(|i| {
-            (
-                law.system.state[i],
-                format_ident!("xi_{}", i, span = Span::mixed_site()),
-                Some(quote!(#xi[#i])),
-            )
+            let name = format_ident!("{}_{}", prefix, i, span = Span::mixed_site());
+            (vars[i], name, Some(quote!(#source[#i])))
         })
         .collect()
 }
 
-/// The target ξd and the gains of `self`.
-fn parameter_inputs(law: &Law) -> Vec<(ExprId, Ident, Option<TokenStream>)> {
+/// The state ξ of the parameter `xi`, the target ξd and the gains of `self`.
+fn state_and_parameters(law: &Law, xi: &Ident) -> Inputs {
     let parts = &law.parts;
-    let mut inputs: Vec<(ExprId, Ident, Option<TokenStream>)> = (0..3)
-        .map(|i| {
-            (
-                law.system.target[i],
-                format_ident!("target_{}", i, span = Span::mixed_site()),
-                Some(quote!(self.target[#i])),
-            )
-        })
-        .collect();
-    inputs.push((parts.k1, local("k1"), Some(quote!(self.gains.k1))));
-    inputs.push((parts.k2, local("k2"), Some(quote!(self.gains.k2))));
-    inputs.push((parts.c, local("c"), Some(quote!(self.gains.c))));
+    let mut inputs = components(law.system.state, "xi", &quote!(#xi));
+    inputs.extend(components(
+        law.system.target,
+        "target",
+        &quote!(self.target),
+    ));
+    for (var, name) in [(parts.k1, "k1"), (parts.k2, "k2"), (parts.c, "c")] {
+        let field = Ident::new(name, Span::call_site());
+        inputs.push((var, local(name), Some(quote!(self.gains.#field))));
+    }
     inputs.push((parts.beta0, local("beta0"), Some(quote!(self.beta0))));
-    inputs
+    Inputs(inputs)
 }
 
 /// A function body computing `roots` from `inputs`, returning `wrap(outputs)`.
@@ -213,9 +211,7 @@ fn control(law: &Law) -> TokenStream {
         control.gamma_dbeta_at_state,
     ];
     let all: Vec<ExprId> = stage1.iter().chain(&stage2).copied().collect();
-    let mut inputs = state_inputs(law, &xi);
-    inputs.extend(parameter_inputs(law));
-    let lets = Inputs(inputs).bind(arena, &mut emitter, &all);
+    let lets = state_and_parameters(law, &xi).bind(arena, &mut emitter, &all);
     let polar = emitter.emit(&stage1);
     let names = ["rho_alpha", "alpha", "rho_beta", "beta", "cos_beta_alpha"].map(local);
     let [rho_alpha, alpha, _, beta, cos_beta_alpha] = &names;
@@ -280,9 +276,7 @@ fn accessors(law: &Law) -> TokenStream {
     let parts = &law.parts;
     let system = &law.system;
     let state = |roots: &[ExprId], wrap: &dyn Fn(Vec<TokenStream>) -> TokenStream| {
-        let mut inputs = state_inputs(law, &xi);
-        inputs.extend(parameter_inputs(law));
-        body(law, &Inputs(inputs), roots, wrap)
+        body(law, &state_and_parameters(law, &xi), roots, wrap)
     };
     let array = |out: Vec<TokenStream>| {
         // bound first: an array literal of long expressions trips `possible_missing_comma`
