@@ -63,12 +63,48 @@ mod tests {
     #[test]
     fn invalid_gains_say_which_and_why() {
         let cases = [
-            (Gains { k1: 0.0, ..Gains::PAPER }, "gain `k1` must be positive and finite, got 0"),
-            (Gains { k2: -1.0, ..Gains::PAPER }, "gain `k2` must be positive and finite, got -1"),
-            (Gains { c: f64::NAN, ..Gains::PAPER }, "gain `c` must be positive and finite, got NaN"),
-            (Gains { k1: f64::INFINITY, ..Gains::PAPER }, "gain `k1` must be positive and finite, got inf"),
-            (Gains { m: 0, ..Gains::PAPER }, "gain `m` must be odd (m = 2k + 1), got 0"),
-            (Gains { m: 4, ..Gains::PAPER }, "gain `m` must be odd (m = 2k + 1), got 4"),
+            (
+                Gains {
+                    k1: 0.0,
+                    ..Gains::PAPER
+                },
+                "gain `k1` must be positive and finite, got 0",
+            ),
+            (
+                Gains {
+                    k2: -1.0,
+                    ..Gains::PAPER
+                },
+                "gain `k2` must be positive and finite, got -1",
+            ),
+            (
+                Gains {
+                    c: f64::NAN,
+                    ..Gains::PAPER
+                },
+                "gain `c` must be positive and finite, got NaN",
+            ),
+            (
+                Gains {
+                    k1: f64::INFINITY,
+                    ..Gains::PAPER
+                },
+                "gain `k1` must be positive and finite, got inf",
+            ),
+            (
+                Gains {
+                    m: 0,
+                    ..Gains::PAPER
+                },
+                "gain `m` must be odd (m = 2k + 1), got 0",
+            ),
+            (
+                Gains {
+                    m: 4,
+                    ..Gains::PAPER
+                },
+                "gain `m` must be odd (m = 2k + 1), got 4",
+            ),
         ];
         for (gains, message) in cases {
             assert_eq!(gains.validate().unwrap_err().to_string(), message);
