@@ -1,0 +1,319 @@
+//! The checks over the angle grid: the zeros of γ (A6), its partials (A7) and their
+//! finite differences, and sin(β − α)/γ on the diagonal (A8).
+
+use core::f64::consts::PI;
+
+use super::difference::{central_difference, DERIVATIVE_TOL};
+use super::report::{
+    require_finite, require_nonvanishing, require_omega, require_samples, violation, within, At,
+    Compare, Num, Report, Violation,
+};
+use super::sampling::AngleGrid;
+use crate::angle::{ominus, oplus, wrap, Branch, Omega};
+use crate::math;
+use crate::system::PolarSystem;
+
+/// γ on the diagonal must be at most this times the scale of γ (A6).
+const DIAGONAL_TOL: f64 = 1e-9;
+/// `sin_over_gamma` is compared with the plain quotient where |sin(β − α)| exceeds this.
+const QUOTIENT_MIN_SIN: f64 = 1e-2;
+/// `sin_over_gamma` must match the plain quotient to this (relative).
+const QUOTIENT_TOL: f64 = 1e-9;
+/// Distance from the diagonal at which A8 probes continuity.
+const CONTINUITY_OFFSET: f64 = 1e-7;
+/// The diagonal value of `sin_over_gamma` must match its limit and its neighbours to this.
+const LIMIT_TOL: f64 = 1e-6;
+
+/// `a`, `b` differ in sign, or one is zero.
+fn changes_sign(a: f64, b: f64) -> bool {
+    a == 0.0 || b == 0.0 || (a < 0.0) != (b < 0.0)
+}
+
+/// The zero of γ(·, β) a piece may hold: β in Ω, β ⊕ π in Ω′ (A6).
+fn diagonal_in(branch: Branch, beta: f64) -> f64 {
+    match branch {
+        Branch::Omega => beta,
+        Branch::Opposite => oplus(beta, PI),
+    }
+}
+
+/// The points of the diagonal for β: α = β, and α = β ⊕ π when it lies in Ω′.
+fn diagonal_points(omega: Omega, beta: f64) -> impl Iterator<Item = f64> {
+    let opposite = oplus(beta, PI);
+    let opposite = Some(opposite).filter(|&a| omega.branch(a) == Some(Branch::Opposite));
+    core::iter::once(beta).chain(opposite)
+}
+
+/// Whether the angle `p` lies on the short arc from `a` to the next sample `b`.
+fn arc_contains(a: f64, b: f64, p: f64) -> bool {
+    let (width, offset) = (ominus(b, a), ominus(p, a));
+    -1e-12 <= offset && offset <= width + 1e-12
+}
+
+/// A6: γ(α, β) = 0 ⇒ α = β (α ∈ Ω) or α = β ⊕ π (α ∈ Ω′), on an `n` × `n` grid.
+///
+/// For each β, γ(·, β) is scanned along each piece of Ω ∪ Ω′; every sign change must
+/// bracket β (in Ω) or β ⊕ π (in Ω′). A zero of even order would slip through, but A7
+/// rules those out. γ must vanish on the diagonal: |γ(β, β)|, |γ(β ⊕ π, β)| at most 1e-9
+/// times max(1, max |γ(·, β)|).
+pub fn a6_gamma_vanishes_only_on_the_diagonal<S: PolarSystem>(
+    sys: &S,
+    n: usize,
+) -> Result<Report, Violation> {
+    const A6: &str = "A6";
+    let omega = sys.omega();
+    require_omega(A6, omega)?;
+    require_samples(A6, n, 4)?;
+    let grid = AngleGrid::new(omega, n);
+    let mut worst = 0.0f64;
+    for &beta in &grid.betas {
+        let scale = a6_scan(sys, &grid, beta)?;
+        for alpha in diagonal_points(omega, beta) {
+            worst = worst.max(a6_vanishes_at(sys, alpha, beta, scale)?);
+        }
+    }
+    Ok(Report::new(A6, grid.len()).with("max |γ| on the diagonal", worst))
+}
+
+/// Scans γ(·, β) along each piece, requiring sign changes only around the diagonal.
+/// Returns the scale max(1, max |γ(·, β)|).
+fn a6_scan<S: PolarSystem>(sys: &S, grid: &AngleGrid, beta: f64) -> Result<f64, Violation> {
+    const A6: &str = "A6";
+    let mut scale = 1.0f64;
+    for piece in &grid.pieces {
+        let zero = diagonal_in(piece.branch, beta);
+        let values: Vec<f64> = piece.alphas.iter().map(|&a| sys.gamma(a, beta)).collect();
+        for (&alpha, &value) in piece.alphas.iter().zip(&values) {
+            require_finite(A6, "γ", &[value], At::Angles { alpha, beta })?;
+            scale = scale.max(math::abs(value));
+        }
+        let pairs = piece.alphas.windows(2).zip(values.windows(2));
+        if let Some((a, v)) = pairs
+            .into_iter()
+            .find(|(a, v)| changes_sign(v[0], v[1]) && !arc_contains(a[0], a[1], zero))
+        {
+            let message = format!(
+                "γ(α, β) changes sign between α = {} and α = {} at β = {} ({} to {}), but the \
+                 only zero allowed there is α = {}: a second zero (or a pole)",
+                Num(a[0]),
+                Num(a[1]),
+                Num(beta),
+                Num(v[0]),
+                Num(v[1]),
+                Num(zero)
+            );
+            return Err(violation(A6, message));
+        }
+    }
+    Ok(scale)
+}
+
+/// |γ(α, β)| at a diagonal point is at most [`DIAGONAL_TOL`] · `scale`; returns it.
+fn a6_vanishes_at<S: PolarSystem>(
+    sys: &S,
+    alpha: f64,
+    beta: f64,
+    scale: f64,
+) -> Result<f64, Violation> {
+    let value = math::abs(sys.gamma(alpha, beta));
+    if value <= DIAGONAL_TOL * scale {
+        return Ok(value);
+    }
+    let message = format!(
+        "|γ| = {} on the diagonal at {}, more than {} times the scale {} of γ",
+        Num(value),
+        At::Angles { alpha, beta },
+        Num(DIAGONAL_TOL),
+        Num(scale)
+    );
+    Err(violation("A6", message))
+}
+
+/// A7: |∂γ/∂α| > 0 and |∂γ/∂β| > 0, finite, on an `n` × `n` grid (`sys.gamma_dalpha`,
+/// `sys.gamma_dbeta`). Between samples a zero shows as a sign change: ∂γ/∂α must keep its
+/// sign along each piece, ∂γ/∂β along Ω. Reports the minima, M2 and M3.
+pub fn a7_gamma_partials_nonvanishing<S: PolarSystem>(
+    sys: &S,
+    n: usize,
+) -> Result<Report, Violation> {
+    const A7: &str = "A7";
+    let omega = sys.omega();
+    require_omega(A7, omega)?;
+    require_samples(A7, n, 4)?;
+    let grid = AngleGrid::new(omega, n);
+    let (mut min_dalpha, mut min_dbeta) = (f64::INFINITY, f64::INFINITY);
+    for &beta in &grid.betas {
+        for alpha in grid.alphas() {
+            let at = At::Angles { alpha, beta };
+            let (dalpha, dbeta) = (sys.gamma_dalpha(alpha, beta), sys.gamma_dbeta(alpha, beta));
+            require_nonvanishing(A7, "|∂γ/∂α|", math::abs(dalpha), at)?;
+            require_nonvanishing(A7, "|∂γ/∂β|", math::abs(dbeta), at)?;
+            min_dalpha = min_dalpha.min(math::abs(dalpha));
+            min_dbeta = min_dbeta.min(math::abs(dbeta));
+        }
+        for piece in &grid.pieces {
+            a7_keeps_sign("∂γ/∂α", "α", &piece.alphas, |a| {
+                sys.gamma_dalpha(a, beta)
+            })?;
+        }
+    }
+    for alpha in grid.alphas() {
+        a7_keeps_sign("∂γ/∂β", "β", &grid.betas, |b| {
+            sys.gamma_dbeta(alpha, b)
+        })?;
+    }
+    Ok(Report::new(A7, grid.len())
+        .with("min |∂γ/∂α|", min_dalpha)
+        .with("min |∂γ/∂β|", min_dbeta))
+}
+
+/// `f` keeps its sign across consecutive `points`.
+fn a7_keeps_sign(
+    name: &str,
+    variable: &str,
+    points: &[f64],
+    f: impl Fn(f64) -> f64,
+) -> Result<(), Violation> {
+    for pair in points.windows(2) {
+        let (a, b) = (f(pair[0]), f(pair[1]));
+        if changes_sign(a, b) {
+            let message = format!(
+                "{name} changes sign between {variable} = {} and {variable} = {} ({} to {}): \
+                 it vanishes in between",
+                Num(pair[0]),
+                Num(pair[1]),
+                Num(a),
+                Num(b)
+            );
+            return Err(violation("A7", message));
+        }
+    }
+    Ok(())
+}
+
+/// A8: `sys.sin_over_gamma` is finite with a nonzero limit on the diagonal.
+///
+/// On an `n` × `n` grid it must be finite and equal sin(β − α)/γ(α, β) to 1e-9 (relative)
+/// where |sin(β − α)| > 1e-2. On the diagonal (α = β, and α = β ⊕ π in Ω′) it must be
+/// finite, nonzero, equal to its limit cos(β − α)/(∂γ/∂β) to 1e-6, and continuous: the
+/// mean of its values at α ⊕ ±1e-7 must match it to 1e-6 (relative). Reports the minimum
+/// on the diagonal (M4) and the maximum on the grid.
+pub fn a8_sin_over_gamma_has_a_nonzero_limit<S: PolarSystem>(
+    sys: &S,
+    n: usize,
+) -> Result<Report, Violation> {
+    const A8: &str = "A8";
+    let omega = sys.omega();
+    require_omega(A8, omega)?;
+    require_samples(A8, n, 4)?;
+    let grid = AngleGrid::new(omega, n);
+    let (mut max_grid, mut min_diagonal, mut diagonal) = (0.0f64, f64::INFINITY, 0);
+    for &beta in &grid.betas {
+        for alpha in grid.alphas() {
+            max_grid = max_grid.max(a8_matches_quotient(sys, alpha, beta)?);
+        }
+        for alpha in diagonal_points(omega, beta) {
+            min_diagonal = min_diagonal.min(a8_limit(sys, alpha, beta)?);
+            diagonal += 1;
+        }
+    }
+    Ok(Report::new(A8, grid.len() + diagonal)
+        .with("min |sin(β − α)/γ| on the diagonal", min_diagonal)
+        .with("max |sin(β − α)/γ|", max_grid))
+}
+
+/// Off the diagonal, `sin_over_gamma` is finite and equals the plain quotient. Returns
+/// its magnitude.
+fn a8_matches_quotient<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Violation> {
+    let (value, at) = (sys.sin_over_gamma(alpha, beta), At::Angles { alpha, beta });
+    require_finite("A8", "sin(β − α)/γ", &[value], at)?;
+    let s = math::sin(beta - alpha);
+    if math::abs(s) > QUOTIENT_MIN_SIN {
+        let quotient = s / sys.gamma(alpha, beta);
+        let error = math::abs(value - quotient) / math::abs(quotient);
+        if !within(error, QUOTIENT_TOL) {
+            let message = format!(
+                "`sin_over_gamma` = {} but sin(β − α)/γ = {} at {at} (relative error {})",
+                Num(value),
+                Num(quotient),
+                Num(error)
+            );
+            return Err(violation("A8", message));
+        }
+    }
+    Ok(math::abs(value))
+}
+
+/// On the diagonal, `sin_over_gamma` is finite, nonzero, its limit, and continuous.
+/// Returns its magnitude.
+fn a8_limit<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Violation> {
+    const A8: &str = "A8";
+    let (value, at) = (sys.sin_over_gamma(alpha, beta), At::Angles { alpha, beta });
+    require_nonvanishing(A8, "|sin(β − α)/γ| on the diagonal", math::abs(value), at)?;
+    let limit = math::cos(beta - alpha) / sys.gamma_dbeta(alpha, beta);
+    if !within(math::abs(value - limit), LIMIT_TOL * math::abs(limit)) {
+        let message = format!(
+            "`sin_over_gamma` = {} on the diagonal at {at}, but its limit \
+             cos(β − α)/(∂γ/∂β) is {}",
+            Num(value),
+            Num(limit)
+        );
+        return Err(violation(A8, message));
+    }
+    let below = sys.sin_over_gamma(oplus(alpha, -CONTINUITY_OFFSET), beta);
+    let above = sys.sin_over_gamma(oplus(alpha, CONTINUITY_OFFSET), beta);
+    let scale = math::abs(value).max(math::abs(below)).max(math::abs(above));
+    if !within(math::abs(value - 0.5 * (below + above)), LIMIT_TOL * scale) {
+        let message = format!(
+            "`sin_over_gamma` is discontinuous at the diagonal {at}: {} at α ⊖ 1e-7, {} at α, \
+             {} at α ⊕ 1e-7",
+            Num(below),
+            Num(value),
+            Num(above)
+        );
+        return Err(violation(A8, message));
+    }
+    Ok(math::abs(value))
+}
+
+/// `sys.gamma_dalpha`, `sys.gamma_dbeta` equal fourth-order central differences of
+/// `sys.gamma` (step 4e-5 · |Ω|) to 1e-6, relative with a floor of 1, on an `n` × `n` grid.
+/// Reports the largest relative errors.
+pub fn gamma_partials_match_finite_differences<S: PolarSystem>(
+    sys: &S,
+    n: usize,
+) -> Result<Report, Violation> {
+    const NAME: &str = "∂γ/∂α, ∂γ/∂β";
+    const SOURCE: &str = "a finite difference of `gamma`";
+    const DALPHA: Compare = Compare {
+        assumption: "∂γ/∂α",
+        name: "`gamma_dalpha`",
+        source: SOURCE,
+        tolerance: DERIVATIVE_TOL,
+    };
+    const DBETA: Compare = Compare {
+        assumption: "∂γ/∂β",
+        name: "`gamma_dbeta`",
+        source: SOURCE,
+        tolerance: DERIVATIVE_TOL,
+    };
+    let omega = sys.omega();
+    require_omega(NAME, omega)?;
+    require_samples(NAME, n, 4)?;
+    let grid = AngleGrid::new(omega, n);
+    let (mut worst_dalpha, mut worst_dbeta) = (0.0f64, 0.0f64);
+    for &beta in &grid.betas {
+        for alpha in grid.alphas() {
+            let at = At::Angles { alpha, beta };
+            let [fd_alpha] = central_difference(|t| [sys.gamma(wrap(t), beta)], alpha, grid.step);
+            let [fd_beta] = central_difference(|t| [sys.gamma(alpha, t)], beta, grid.step);
+            let error = DALPHA.check(sys.gamma_dalpha(alpha, beta), fd_alpha, at)?;
+            worst_dalpha = worst_dalpha.max(error);
+            let error = DBETA.check(sys.gamma_dbeta(alpha, beta), fd_beta, at)?;
+            worst_dbeta = worst_dbeta.max(error);
+        }
+    }
+    Ok(Report::new(NAME, grid.len())
+        .with("max relative error of ∂γ/∂α", worst_dalpha)
+        .with("max relative error of ∂γ/∂β", worst_dbeta))
+}

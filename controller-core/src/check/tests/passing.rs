@@ -1,0 +1,100 @@
+//! The reference systems pass every check.
+
+use super::systems::{law_31, Skewed, SystemA, SystemB, SKEWED_REGION};
+use super::{run, Check, N, REGION};
+use crate::check::{lyapunov_identity, polar_dynamics, Region};
+use crate::PolarSystem;
+
+const EVERY_CHECK: [Check; 11] = [
+    Check::A3,
+    Check::A4,
+    Check::A5,
+    Check::A6,
+    Check::A7,
+    Check::A8,
+    Check::GammaPartials,
+    Check::H1H2,
+    Check::Polar,
+    Check::Lyapunov,
+    Check::PolarDynamics,
+];
+
+/// Runs every check on `sys` over `region`, panicking with the first violation.
+fn assert_all_pass<S: PolarSystem>(sys: &S, region: &Region) {
+    for check in EVERY_CHECK {
+        let report = run(check, sys, region).unwrap_or_else(|v| panic!("{}: {v}", sys.name()));
+        eprintln!("{}: {report}", sys.name());
+    }
+}
+
+#[test]
+fn system_a_passes_every_check() {
+    assert_all_pass(&SystemA, &REGION);
+    let a3 = run(Check::A3, &SystemA, &REGION).unwrap();
+    assert_eq!(a3.bound("min |g11|"), Some(1.0));
+    // ‖g*2‖ = √(1 + ξ1²) ≥ √2 on ξ1 ≥ 1
+    assert!((a3.bound("min ‖g*2‖").unwrap() - 2f64.sqrt()).abs() < 1e-2);
+    // |∂γ/∂α| = 1/cos²α ≥ 1
+    let a7 = run(Check::A7, &SystemA, &REGION).unwrap();
+    assert!((a7.bound("min |∂γ/∂α|").unwrap() - 1.0).abs() < 1e-3);
+    // x2 > 0 on the region, so α ∈ Ω and the law is defined everywhere
+    let lyapunov = run(Check::Lyapunov, &SystemA, &REGION).unwrap();
+    assert_eq!((lyapunov.samples, lyapunov.skipped), (N, 0));
+}
+
+#[test]
+fn system_b_passes_every_check() {
+    assert_all_pass(&SystemB, &REGION);
+    // x2 < 0 < x3 puts α in (π/2, π), in neither Ω nor Ω′ of System B: those samples
+    // are skipped
+    let wider = Region::new([(1.0, 5.0), (1.0, 6.0), (4.5, 8.0)]);
+    for report in [
+        lyapunov_identity(&SystemB, &wider, N),
+        polar_dynamics(&SystemB, &wider, N),
+    ] {
+        let report = report.unwrap_or_else(|v| panic!("{v}"));
+        eprintln!("{report}");
+        assert!(
+            report.skipped > N / 10 && report.samples + report.skipped == N,
+            "{report}"
+        );
+    }
+}
+
+#[test]
+fn the_closed_forms_are_the_general_law() {
+    // (62) and (72) are (31) simplified by hand for Systems A and B
+    for xi in REGION.samples(N) {
+        let (a, a31) = (
+            SystemA.control(&xi).unwrap(),
+            law_31(&SystemA, &xi).unwrap(),
+        );
+        let (b, b31) = (
+            SystemB.control(&xi).unwrap(),
+            law_31(&SystemB, &xi).unwrap(),
+        );
+        for (closed, general) in [
+            (a.u1, a31.u1),
+            (a.u2, a31.u2),
+            (b.u1, b31.u1),
+            (b.u2, b31.u2),
+        ] {
+            assert!(
+                (closed - general).abs() <= 1e-9 * general.abs().max(1.0),
+                "{xi:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_system_beyond_the_paper_passes_every_check() {
+    assert_all_pass(&Skewed, &SKEWED_REGION);
+    // the region reaches x2 = 0, where u1 is huge and a difference along ξ̇ alone would
+    // drown in round-off: more samples land near it
+    let lyapunov = lyapunov_identity(&Skewed, &SKEWED_REGION, 8 * N);
+    let dynamics = polar_dynamics(&Skewed, &SKEWED_REGION, 8 * N);
+    for report in [lyapunov, dynamics] {
+        eprintln!("{}", report.unwrap_or_else(|v| panic!("Skewed: {v}")));
+    }
+}

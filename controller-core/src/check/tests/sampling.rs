@@ -1,0 +1,60 @@
+//! Region samples and the angle grid.
+
+use core::f64::consts::{FRAC_PI_2, TAU};
+
+use super::systems::{SystemA, SystemB};
+use super::{N, REGION};
+use crate::angle::{ominus, Branch};
+use crate::check::sampling::AngleGrid;
+use crate::PolarSystem;
+
+#[test]
+fn samples_are_deterministic_and_inside_the_region() {
+    let samples: Vec<[f64; 3]> = REGION.samples(N).collect();
+    assert_eq!(samples.len(), N);
+    assert_eq!(samples, REGION.samples(N).collect::<Vec<_>>());
+    assert!(samples.iter().all(|xi| REGION.contains(xi)));
+    // Halton index 1 is (1/2, 1/3, 1/5) of the way across
+    let first = [1.0 + 4.0 / 2.0, 2.5 + 3.5 / 3.0, 4.5 + 3.5 / 5.0];
+    assert!(samples[0]
+        .iter()
+        .zip(first)
+        .all(|(a, b)| (a - b).abs() < 1e-15));
+    assert_eq!(REGION.samples(7).len(), 7);
+}
+
+#[test]
+fn samples_fill_the_region_evenly() {
+    // each eighth of the box holds close to an eighth of the samples
+    let mut counts = [0usize; 8];
+    for xi in REGION.samples(800) {
+        let octant = (0..3).fold(0, |acc, i| {
+            let (lo, hi) = REGION.ranges[i];
+            2 * acc + usize::from(xi[i] > 0.5 * (lo + hi))
+        });
+        counts[octant] += 1;
+    }
+    assert!(
+        counts.iter().all(|&c| (90..=110).contains(&c)),
+        "{counts:?}"
+    );
+}
+
+#[test]
+fn pieces_follow_omega_and_its_opposite() {
+    // System A: Ω and one Ω′ through ±π
+    let grid = AngleGrid::new(SystemA.omega(), 100);
+    let branches: Vec<Branch> = grid.pieces.iter().map(|p| p.branch).collect();
+    assert_eq!(branches, [Branch::Omega, Branch::Opposite]);
+    let opposite = &grid.pieces[1].alphas;
+    let contiguous = opposite
+        .windows(2)
+        .all(|w| (ominus(w[1], w[0]) - TAU / 100.0).abs() < 1e-12);
+    assert!(contiguous, "{opposite:?}");
+    // System B: the rest of the circle is in neither
+    let grid = AngleGrid::new(SystemB.omega(), 100);
+    assert_eq!(grid.pieces.len(), 2);
+    assert!(grid
+        .alphas()
+        .all(|a| (0.0 < a && a < FRAC_PI_2) || a < -FRAC_PI_2));
+}
