@@ -28,6 +28,8 @@ pub(crate) struct Parts {
     /// ρα, ρβ as variables, for the documented form of the law.
     pub(crate) rho_alpha_var: ExprId,
     pub(crate) rho_beta_var: ExprId,
+    /// The error x = ξ − ξd (eq. 54), component by component.
+    pub(crate) error: [ExprId; 3],
     /// The polar representation in ξ (eqs. 6–11): ρα, α, ρβ, β and cos(β − α).
     pub(crate) rho_alpha: ExprId,
     pub(crate) alpha: ExprId,
@@ -62,7 +64,9 @@ pub(crate) fn derive(mut system: System) -> Law {
     let a = &mut system.arena;
     let [k1, k2, c, beta0, cos_m, rho_alpha_var, rho_beta_var] =
         ["k1", "k2", "c", "beta0", "cos_m", "rho_alpha", "rho_beta"].map(|name| a.var(name));
-    let [rho_alpha, alpha, rho_beta, beta, cos_beta_alpha, beta0_at_target] = polar(&mut system);
+    let error = [0, 1, 2].map(|i| a.sub(system.state[i], system.target[i]));
+    let [rho_alpha, alpha, rho_beta, beta, cos_beta_alpha, beta0_at_target] =
+        polar(&mut system, error);
     let (h1, h2) = h1_h2(&mut system);
     let a = &mut system.arena;
     let alpha_s = a.as_var(system.alpha).expect("a variable");
@@ -78,6 +82,7 @@ pub(crate) fn derive(mut system: System) -> Law {
         cos_m,
         rho_alpha_var,
         rho_beta_var,
+        error,
         rho_alpha,
         alpha,
         rho_beta,
@@ -98,12 +103,10 @@ pub(crate) fn derive(mut system: System) -> Law {
     }
 }
 
-/// `[ρα, α, ρβ, β, cos(β − α), β0]`: ρα = ‖x*‖, α = arg x* with x* = ξ* − ξd*,
+/// `[ρα, α, ρβ, β, cos(β − α), β0]` from the error x: ρα = ‖x*‖, α = arg x*,
 /// ρβ = ‖g*2‖, β = arg g*2 (eqs. 6–11), and β0 = β at ξ = ξd.
-fn polar(system: &mut System) -> [ExprId; 6] {
+fn polar(system: &mut System, [_, x2, x3]: [ExprId; 3]) -> [ExprId; 6] {
     let a = &mut system.arena;
-    let x2 = a.sub(system.state[1], system.target[1]);
-    let x3 = a.sub(system.state[2], system.target[2]);
     let rho_alpha = a.hypot(x2, x3);
     let alpha = a.call2(Func2::Atan2, x3, x2);
     let [_, g22, g23] = system.g2;

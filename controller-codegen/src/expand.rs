@@ -23,7 +23,8 @@ pub(crate) fn items(
 ) -> TokenStream {
     let docs = docs::law_docs(law);
     let constructor = constructor(law);
-    let control = control(law);
+    let control_from_state = control(law, Measured::State);
+    let control_from_error = control(law, Measured::Error);
     let accessors = accessors(law);
     let (lo, hi) = law.system.omega;
     let tests = law
@@ -50,7 +51,8 @@ pub(crate) fn items(
                 ::controller_core::angle::Omega::new(#lo, #hi);
 
             #constructor
-            #control
+            #control_from_state
+            #control_from_error
             #accessors
         }
 
@@ -73,6 +75,11 @@ pub(crate) fn items(
                 -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
             {
                 #name::control(self, xi)
+            }
+            fn control_from_error(&self, x: &[f64; 3])
+                -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
+            {
+                #name::control_from_error(self, x)
             }
         }
     }
@@ -189,9 +196,41 @@ fn constructor(law: &Law) -> TokenStream {
     }
 }
 
-/// `control(xi)`: the polar coordinates, the feasibility checks, then u1 (31), u2 (27).
-fn control(law: &Law) -> TokenStream {
-    let xi = local("xi");
+/// What a control method is computed from.
+#[derive(Clone, Copy, PartialEq)]
+enum Measured {
+    /// The state ξ: x = ξ − ξd is formed inside.
+    State,
+    /// The error x itself: ρα and α come from x without cancellation; ξ = x + ξd is
+    /// formed only for the vector fields.
+    Error,
+}
+
+/// The inputs of a control method: the measured vector, the target, the gains.
+fn control_inputs(law: &Law, measured: Measured, input: &Ident) -> Inputs {
+    match measured {
+        Measured::State => state_and_parameters(law, input),
+        Measured::Error => {
+            let mut inputs = components(law.parts.error, "x", &quote!(#input));
+            for (i, &var) in law.system.state.iter().enumerate() {
+                let name = format_ident!("xi_{}", i, span = Span::mixed_site());
+                inputs.push((var, name, Some(quote!(#input[#i] + self.target[#i]))));
+            }
+            let parameters = state_and_parameters(law, input).0;
+            inputs.extend(parameters.into_iter().skip(3));
+            Inputs(inputs)
+        }
+    }
+}
+
+/// `control(xi)` or `control_from_error(x)`: the polar coordinates, the feasibility
+/// checks, then u1 (31), u2 (27).
+fn control(law: &Law, measured: Measured) -> TokenStream {
+    let xi = local(if measured == Measured::State {
+        "xi"
+    } else {
+        "x"
+    });
     let parts = &law.parts;
     let arena = &law.system.arena;
     let math = MathPath::default();
@@ -211,7 +250,7 @@ fn control(law: &Law) -> TokenStream {
         control.gamma_dbeta_at_state,
     ];
     let all: Vec<ExprId> = stage1.iter().chain(&stage2).copied().collect();
-    let lets = state_and_parameters(law, &xi).bind(arena, &mut emitter, &all);
+    let lets = control_inputs(law, measured, &xi).bind(arena, &mut emitter, &all);
     let polar = emitter.emit(&stage1);
     let names = ["rho_alpha", "alpha", "rho_beta", "beta", "cos_beta_alpha"].map(local);
     let [rho_alpha, alpha, _, beta, cos_beta_alpha] = &names;
@@ -226,14 +265,25 @@ fn control(law: &Law) -> TokenStream {
     let law_names = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
     let [u1, u2, h1_g11, gamma_dbeta] = &law_names;
     let error = quote!(::controller_core::ControlError);
+    let (method, doc) = match measured {
+        Measured::State => (
+            local_method("control"),
+            "The control u2 (eq. 27), u1 (eq. 31) at the state `xi` (ξ).",
+        ),
+        Measured::Error => (
+            local_method("control_from_error"),
+            "The control u2 (eq. 27), u1 (eq. 31) at the error `x` = ξ − ξd, with ρα and α \
+             computed from x itself: no cancellation when x is small.",
+        ),
+    };
     quote! {
-        /// The control u2 (eq. 27), u1 (eq. 31) at the state `xi` (ξ).
+        #[doc = #doc]
         ///
         /// # Errors
         ///
         /// A non-finite state, ρα = 0, β ∉ Ω, α in neither Ω nor Ω′, h1 g11 = 0,
         /// ∂γ/∂β = 0, or a non-finite result: never a NaN in place of a control.
-        pub fn control(&self, #xi: &[f64; 3])
+        pub fn #method(&self, #xi: &[f64; 3])
             -> ::core::result::Result<::controller_core::Control, #error>
         {
             for (index, &value) in #xi.iter().enumerate() {
@@ -268,6 +318,11 @@ fn control(law: &Law) -> TokenStream {
             Ok(::controller_core::Control { u1: #u1, u2: #u2 })
         }
     }
+}
+
+/// A method name, resolved at the call site (the caller calls it).
+fn local_method(name: &str) -> Ident {
+    Ident::new(name, Span::call_site())
 }
 
 /// The other methods: polar coordinates, vector fields, h1, h2, γ and its partials.

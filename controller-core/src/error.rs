@@ -26,6 +26,13 @@ pub enum ConfigError {
         /// The value given.
         value: f64,
     },
+    /// A hybrid switch needs `0 < eps_in ≤ eps_out`, both finite.
+    Hysteresis {
+        /// Threshold to enter the local law.
+        eps_in: f64,
+        /// Threshold to leave it.
+        eps_out: f64,
+    },
     /// β0 = arg g*2 at the target lies outside Ω: the law (31) needs γ(α, β0).
     Beta0OutsideOmega {
         /// The value of β0.
@@ -47,6 +54,11 @@ impl fmt::Display for ConfigError {
             ConfigError::NonFiniteTarget { index, value } => {
                 write!(f, "target component {} is not finite: {value}", index + 1)
             }
+            ConfigError::Hysteresis { eps_in, eps_out } => write!(
+                f,
+                "a hybrid switch needs 0 < ε_in ≤ ε_out, both finite; got ε_in = {eps_in}, \
+                 ε_out = {eps_out}"
+            ),
             ConfigError::Beta0OutsideOmega { beta0, omega } => write!(
                 f,
                 "β0 = arg g*2 at the target = {beta0:.6} lies outside Ω = {omega}: \

@@ -29,7 +29,10 @@ pub mod check;
 mod control;
 mod error;
 mod gains;
+pub mod hybrid;
+pub mod linear;
 pub mod math;
+pub mod simulate;
 mod system;
 
 pub use control::{Control, Polar};

@@ -56,4 +56,12 @@ pub trait PolarSystem {
 
     /// The control law u2 (eq. 27), u1 (eq. 31) at the state ξ.
     fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError>;
+
+    /// The control law at the error x = ξ − ξd, computing ρα and α from x itself rather
+    /// than from ξ − ξd, which cancels when x is small. This default forms ξ and calls
+    /// [`PolarSystem::control`]; generated systems override it.
+    fn control_from_error(&self, x: &[f64; 3]) -> Result<Control, ControlError> {
+        let target = self.target();
+        self.control(&[x[0] + target[0], x[1] + target[1], x[2] + target[2]])
+    }
 }

@@ -1,0 +1,153 @@
+//! A system closed by its law: which law, in which coordinates.
+
+use crate::control::Control;
+use crate::error::ControlError;
+use crate::hybrid::{Hybrid, Mode};
+use crate::simulate::trajectory::Sample;
+use crate::system::PolarSystem;
+
+/// Which law closes the loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Law {
+    /// The polar law (27), (31) everywhere.
+    Original,
+    /// The hybrid law of Proposition 4.
+    Hybrid(Hybrid),
+}
+
+/// What the integrator carries as the state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Coordinates {
+    /// ξ, as measured; x = ξ − ξd is formed when the law needs it, and cancels when small.
+    Original,
+    /// x = ξ − ξd itself; ξ = x + ξd is formed only for the vector fields.
+    Error,
+}
+
+/// A system, the law that closes it, and the coordinates it is integrated in.
+#[derive(Clone, Copy, Debug)]
+pub struct ClosedLoop<'a, S> {
+    /// The system.
+    pub system: &'a S,
+    /// The law.
+    pub law: Law,
+    /// The integrated coordinates.
+    pub coordinates: Coordinates,
+}
+
+impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
+    /// `system` under its original law, integrated in ξ.
+    pub fn new(system: &'a S) -> Self {
+        ClosedLoop {
+            system,
+            law: Law::Original,
+            coordinates: Coordinates::Original,
+        }
+    }
+
+    /// The same loop under the hybrid law.
+    pub fn with_hybrid(self, hybrid: Hybrid) -> Self {
+        ClosedLoop {
+            law: Law::Hybrid(hybrid),
+            ..self
+        }
+    }
+
+    /// The same loop integrated in `coordinates`.
+    pub fn in_coordinates(self, coordinates: Coordinates) -> Self {
+        ClosedLoop {
+            coordinates,
+            ..self
+        }
+    }
+
+    /// The integrated state for the initial condition ξ0.
+    pub fn state_of(&self, xi0: [f64; 3]) -> [f64; 3] {
+        match self.coordinates {
+            Coordinates::Original => xi0,
+            Coordinates::Error => sub(xi0, self.system.target()),
+        }
+    }
+
+    /// (ξ, x) for an integrated state.
+    pub fn xi_and_x(&self, state: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+        let target = self.system.target();
+        match self.coordinates {
+            Coordinates::Original => (*state, sub(*state, target)),
+            Coordinates::Error => (add(*state, target), *state),
+        }
+    }
+
+    /// The mode at the start of a run (`None` under the original law).
+    pub fn initial_mode(&self, state: &[f64; 3]) -> Option<Mode> {
+        match self.law {
+            Law::Original => None,
+            Law::Hybrid(hybrid) => Some(hybrid.initial_mode(rho_alpha(&self.xi_and_x(state).1))),
+        }
+    }
+
+    /// The mode for the next step after `mode`, from the state at its start.
+    pub fn next_mode(&self, state: &[f64; 3], mode: Option<Mode>) -> Option<Mode> {
+        match (self.law, mode) {
+            (Law::Hybrid(hybrid), Some(mode)) => {
+                Some(hybrid.next_mode(mode, rho_alpha(&self.xi_and_x(state).1)))
+            }
+            _ => mode,
+        }
+    }
+
+    /// The control at an integrated state in `mode`.
+    pub fn control(&self, state: &[f64; 3], mode: Option<Mode>) -> Result<Control, ControlError> {
+        let (xi, x) = self.xi_and_x(state);
+        let polar = || match self.coordinates {
+            Coordinates::Original => self.system.control(&xi),
+            Coordinates::Error => self.system.control_from_error(&x),
+        };
+        match mode {
+            None => polar(),
+            Some(mode) => Hybrid::control(self.system, mode, &xi, &x, polar),
+        }
+    }
+
+    /// The state's rate of change ẋ = g1 u1 + g2 u2 (the same in both coordinates).
+    pub fn velocity(&self, state: &[f64; 3], mode: Option<Mode>) -> Result<[f64; 3], ControlError> {
+        let control = self.control(state, mode)?;
+        Ok(self.velocity_under(state, control))
+    }
+
+    /// ẋ under a given control.
+    pub fn velocity_under(&self, state: &[f64; 3], control: Control) -> [f64; 3] {
+        let (xi, _) = self.xi_and_x(state);
+        let (g1, g2) = (self.system.g1(&xi), self.system.g2(&xi));
+        [0, 1, 2].map(|i| g1[i] * control.u1 + g2[i] * control.u2)
+    }
+
+    /// The record of time `t` at `state`, with the control applied there.
+    pub fn sample(&self, t: f64, state: &[f64; 3], control: Control, mode: Option<Mode>) -> Sample {
+        let (xi, x) = self.xi_and_x(state);
+        let g2 = self.system.g2(&xi);
+        Sample {
+            t,
+            xi,
+            x,
+            control,
+            alpha: crate::math::atan2(x[2], x[1]),
+            beta: crate::math::atan2(g2[2], g2[1]),
+            rho_alpha: rho_alpha(&x),
+            mode,
+        }
+    }
+}
+
+/// ρα = ‖x*‖.
+fn rho_alpha(x: &[f64; 3]) -> f64 {
+    crate::math::sqrt(x[1] * x[1] + x[2] * x[2])
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}

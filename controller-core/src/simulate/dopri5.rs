@@ -1,0 +1,174 @@
+//! The Dormand–Prince 5(4) embedded Runge–Kutta method with step-size control.
+
+use crate::control::Control;
+use crate::error::ControlError;
+use crate::hybrid::Mode;
+use crate::simulate::drive::{drive, Step};
+use crate::simulate::{ClosedLoop, Output, Trajectory};
+use crate::system::PolarSystem;
+
+/// Coefficients aᵢⱼ, row i holding the weights of k₁ … kᵢ₋₁ (the nodes cᵢ are not
+/// needed: the closed loop is autonomous).
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+
+/// Fifth-order weights (the last row of `A`: the method is first-same-as-last).
+const B: [f64; 7] = [
+    35.0 / 384.0,
+    0.0,
+    500.0 / 1113.0,
+    125.0 / 192.0,
+    -2187.0 / 6784.0,
+    11.0 / 84.0,
+    0.0,
+];
+
+/// Fifth- minus fourth-order weights: the local error estimate.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Adaptive Dormand–Prince 5(4): each step's local error is kept below
+/// `atol + rtol·|y|` per component (root mean square over the components).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DormandPrince {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// The first step tried.
+    pub initial_step: f64,
+    /// The largest step allowed.
+    pub max_step: f64,
+}
+
+impl DormandPrince {
+    /// Tolerances `rtol`, `atol`, starting from a step of 1e-4 s, at most 0.1 s.
+    pub fn new(rtol: f64, atol: f64) -> Self {
+        DormandPrince {
+            rtol,
+            atol,
+            initial_step: 1e-4,
+            max_step: 0.1,
+        }
+    }
+
+    /// Simulates `closed_loop` from ξ0 for `horizon` seconds.
+    pub fn run<S: PolarSystem>(
+        &self,
+        closed_loop: &ClosedLoop<'_, S>,
+        xi0: [f64; 3],
+        horizon: f64,
+        output: Output,
+    ) -> Trajectory {
+        let mut stepper = Stepper {
+            method: *self,
+            h: self.initial_step,
+        };
+        drive(closed_loop, xi0, horizon, output, &mut stepper)
+    }
+}
+
+/// The method with its current step proposal.
+struct Stepper {
+    method: DormandPrince,
+    h: f64,
+}
+
+impl Stepper {
+    /// One attempt of size `h`: the fifth-order solution and the scaled error norm.
+    fn attempt<S: PolarSystem>(
+        &self,
+        closed_loop: &ClosedLoop<'_, S>,
+        y: &[f64; 3],
+        k1: [f64; 3],
+        mode: Option<Mode>,
+        h: f64,
+    ) -> Result<([f64; 3], f64), ControlError> {
+        let mut k = [[0.0; 3]; 7];
+        k[0] = k1;
+        for i in 1..7 {
+            let stage =
+                [0, 1, 2].map(|d| y[d] + h * (0..i).map(|j| A[i][j] * k[j][d]).sum::<f64>());
+            k[i] = closed_loop.velocity(&stage, mode)?;
+        }
+        let next = [0, 1, 2].map(|d| y[d] + h * (0..7).map(|j| B[j] * k[j][d]).sum::<f64>());
+        let mut sum = 0.0;
+        for d in 0..3 {
+            let error = h * (0..7).map(|j| E[j] * k[j][d]).sum::<f64>();
+            let scale = self.method.atol + self.method.rtol * y[d].abs().max(next[d].abs());
+            sum += (error / scale).powi(2);
+        }
+        Ok((next, (sum / 3.0).sqrt()))
+    }
+}
+
+impl Step for Stepper {
+    fn step<S: PolarSystem>(
+        &mut self,
+        closed_loop: &ClosedLoop<'_, S>,
+        state: &[f64; 3],
+        control: Control,
+        mode: Option<Mode>,
+        h_max: f64,
+        rejected: &mut usize,
+    ) -> Result<([f64; 3], f64), ControlError> {
+        let k1 = closed_loop.velocity_under(state, control);
+        let smallest = 1e-14 * h_max.max(1.0);
+        loop {
+            let h = self.h.min(self.method.max_step).min(h_max);
+            match self.attempt(closed_loop, state, k1, mode, h) {
+                // below the smallest step the error is accepted whatever it is
+                Ok((next, error)) if error <= 1.0 || h <= smallest => {
+                    let proposal = h * (0.9 * error.powf(-0.2)).clamp(0.2, 5.0);
+                    // a step cut short to land on an output time keeps its longer proposal
+                    self.h = if h < self.h {
+                        self.h.max(proposal)
+                    } else {
+                        proposal
+                    };
+                    return Ok((next, h));
+                }
+                Ok((_, error)) => self.h = h * (0.9 * error.powf(-0.2)).clamp(0.2, 1.0),
+                // a stage crossed into an infeasible state: retry shorter
+                Err(_) if h > smallest => self.h = 0.25 * h,
+                Err(error) => return Err(error),
+            }
+            *rejected += 1;
+        }
+    }
+}

@@ -1,0 +1,93 @@
+//! The loop every integrator shares: modes, recording, the output grid, stopping on an
+//! error. An integrator supplies only its step.
+
+use crate::control::Control;
+use crate::error::ControlError;
+use crate::hybrid::Mode;
+use crate::simulate::{ClosedLoop, Output, SimulationError, Trajectory};
+use crate::system::PolarSystem;
+
+/// One step of an integrator.
+pub(crate) trait Step {
+    /// Advances `state` by at most `h_max`, where the control at `state` is `control` and
+    /// the mode is held; returns the new state and the step taken, and counts rejected
+    /// attempts in `rejected`.
+    fn step<S: PolarSystem>(
+        &mut self,
+        closed_loop: &ClosedLoop<'_, S>,
+        state: &[f64; 3],
+        control: Control,
+        mode: Option<Mode>,
+        h_max: f64,
+        rejected: &mut usize,
+    ) -> Result<([f64; 3], f64), ControlError>;
+}
+
+/// Runs `closed_loop` from ξ0 to `horizon` with `stepper`.
+pub(crate) fn drive<S: PolarSystem>(
+    closed_loop: &ClosedLoop<'_, S>,
+    xi0: [f64; 3],
+    horizon: f64,
+    output: Output,
+    stepper: &mut impl Step,
+) -> Trajectory {
+    let mut run = Trajectory::default();
+    let mut state = closed_loop.state_of(xi0);
+    let mut mode = closed_loop.initial_mode(&state);
+    let (mut t, mut on_grid, mut grid_index) = (0.0, true, 0u64);
+    loop {
+        let control = match closed_loop.control(&state, mode) {
+            Ok(control) => control,
+            Err(error) => return stop(run, t, error),
+        };
+        if on_grid || output == Output::Steps {
+            run.samples
+                .push(closed_loop.sample(t, &state, control, mode));
+        }
+        if t >= horizon {
+            return run;
+        }
+        let target = next_stop(t, horizon, output, &mut grid_index);
+        match stepper.step(
+            closed_loop,
+            &state,
+            control,
+            mode,
+            target - t,
+            &mut run.rejected,
+        ) {
+            Ok((next, h)) => {
+                state = next;
+                on_grid = h >= target - t;
+                t = if on_grid { target } else { t + h };
+                run.steps += 1;
+            }
+            Err(error) => return stop(run, t, error),
+        }
+        mode = closed_loop.next_mode(&state, mode);
+    }
+}
+
+fn stop(mut run: Trajectory, t: f64, error: ControlError) -> Trajectory {
+    run.stopped = Some(SimulationError { t, error });
+    run
+}
+
+/// The next instant to stop at after `t`: the next grid time or the horizon, whichever
+/// comes first.
+fn next_stop(t: f64, horizon: f64, output: Output, grid_index: &mut u64) -> f64 {
+    match output {
+        Output::Steps => horizon,
+        Output::Every(interval) => {
+            while (*grid_index as f64) * interval <= t {
+                *grid_index += 1;
+            }
+            ((*grid_index as f64) * interval).min(horizon)
+        }
+    }
+}
+
+/// `a + h b`.
+pub(crate) fn axpy(a: &[f64; 3], h: f64, b: &[f64; 3]) -> [f64; 3] {
+    [a[0] + h * b[0], a[1] + h * b[1], a[2] + h * b[2]]
+}

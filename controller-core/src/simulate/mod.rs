@@ -1,0 +1,87 @@
+//! Simulating a closed loop: any generated system, with the original or the hybrid law,
+//! integrated in original coordinates ξ or in the error x = ξ − ξd.
+//!
+//! The integrators ([`Rk4`], [`DormandPrince`]) record a [`Sample`] per step or on an
+//! output grid. The hybrid mode is decided at the start of each step from the state there
+//! and held through the step, as a sampled switch would. A control error mid-run ends the
+//! run: the [`Trajectory`] keeps the samples so far and says why it stopped.
+//!
+//! # Example
+//!
+//! ```
+//! use controller_core::simulate::{ClosedLoop, Output, Rk4};
+//! # use controller_core::{angle::Omega, Control, ControlError, Gains, Polar, PolarSystem};
+//! # struct Chained; // System A by hand, for the example
+//! # impl PolarSystem for Chained {
+//! #     fn name(&self) -> &'static str { "A" }
+//! #     fn target(&self) -> [f64; 3] { [3.0, 2.0, 4.0] }
+//! #     fn gains(&self) -> Gains { Gains::PAPER }
+//! #     fn omega(&self) -> Omega { Omega::new(-1.5707963, 1.5707963) }
+//! #     fn beta0(&self) -> f64 { 3f64.atan() }
+//! #     fn g1(&self, _: &[f64; 3]) -> [f64; 3] { [1.0, 0.0, 0.0] }
+//! #     fn g2(&self, xi: &[f64; 3]) -> [f64; 3] { [0.0, 1.0, xi[0]] }
+//! #     fn h1(&self, xi: &[f64; 3]) -> f64 { 1.0 / (1.0 + xi[0] * xi[0]) }
+//! #     fn h2(&self, _: &[f64; 3]) -> f64 { 0.0 }
+//! #     fn gamma(&self, a: f64, b: f64) -> f64 { b.tan() - a.tan() }
+//! #     fn gamma_dalpha(&self, a: f64, _: f64) -> f64 { -1.0 / a.cos().powi(2) }
+//! #     fn gamma_dbeta(&self, _: f64, b: f64) -> f64 { 1.0 / b.cos().powi(2) }
+//! #     fn sin_over_gamma(&self, a: f64, b: f64) -> f64 { a.cos() * b.cos() }
+//! #     fn polar(&self, xi: &[f64; 3]) -> Polar {
+//! #         let (x2, x3) = (xi[1] - 2.0, xi[2] - 4.0);
+//! #         Polar { rho_alpha: x2.hypot(x3), alpha: x3.atan2(x2), rho_beta: xi[0].hypot(1.0), beta: xi[0].atan() }
+//! #     }
+//! #     fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError> {
+//! #         let p = self.polar(xi);
+//! #         let (a, b, g) = (p.alpha, p.beta, Gains::PAPER);
+//! #         let (s, c) = ((b - a).sin(), (b - a).cos().powi(3));
+//! #         let gamma = |a: f64, b: f64| b.tan() - a.tan();
+//! #         let u1 = -g.k1 * gamma(a, b) - g.k2 * c / a.cos().powi(2) * (s + a.cos() * b.cos() * gamma(a, self.beta0()) / g.c);
+//! #         Ok(Control { u1, u2: -g.k2 * b.cos() * c * p.rho_alpha })
+//! #     }
+//! # }
+//! let run = Rk4 { dt: 1e-3 }.run(&ClosedLoop::new(&Chained), [1.0, 4.0, 6.0], 15.0, Output::Every(0.5));
+//! assert!(run.stopped.is_none());
+//! assert!(run.last().unwrap().error_norm() < 1e-5);
+//! ```
+
+mod closed_loop;
+mod dopri5;
+mod drive;
+mod rk4;
+mod trajectory;
+
+use core::fmt;
+
+pub use closed_loop::{ClosedLoop, Coordinates, Law};
+pub use dopri5::DormandPrince;
+pub use rk4::Rk4;
+pub use trajectory::{Sample, Trajectory};
+
+use crate::error::ControlError;
+
+/// Which instants a run records.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Output {
+    /// Every integration step.
+    Steps,
+    /// Every multiple of this interval (steps are shortened to land on them).
+    Every(f64),
+}
+
+/// Why a run ended before its horizon.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimulationError {
+    /// When.
+    pub t: f64,
+    /// The controller's error at that time.
+    pub error: ControlError,
+}
+
+impl fmt::Display for SimulationError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "at t = {:.6} s: {}", self.t, self.error)
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for SimulationError {}

@@ -1,0 +1,54 @@
+//! The classical fourth-order Runge–Kutta method with a fixed step.
+
+use crate::control::Control;
+use crate::error::ControlError;
+use crate::hybrid::Mode;
+use crate::simulate::drive::{axpy, drive, Step};
+use crate::simulate::{ClosedLoop, Output, Trajectory};
+use crate::system::PolarSystem;
+
+/// Fixed-step RK4 (shortened only to land on an output time or the horizon).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rk4 {
+    /// The step.
+    pub dt: f64,
+}
+
+impl Rk4 {
+    /// Simulates `closed_loop` from ξ0 for `horizon` seconds.
+    pub fn run<S: PolarSystem>(
+        &self,
+        closed_loop: &ClosedLoop<'_, S>,
+        xi0: [f64; 3],
+        horizon: f64,
+        output: Output,
+    ) -> Trajectory {
+        drive(closed_loop, xi0, horizon, output, &mut self.clone())
+    }
+}
+
+impl Step for Rk4 {
+    fn step<S: PolarSystem>(
+        &mut self,
+        closed_loop: &ClosedLoop<'_, S>,
+        state: &[f64; 3],
+        control: Control,
+        mode: Option<Mode>,
+        h_max: f64,
+        _rejected: &mut usize,
+    ) -> Result<([f64; 3], f64), ControlError> {
+        // a remainder within rounding of one step is taken as that step
+        let h = if h_max <= self.dt * (1.0 + 1e-9) {
+            h_max
+        } else {
+            self.dt
+        };
+        let f = |s: &[f64; 3]| closed_loop.velocity(s, mode);
+        let k1 = closed_loop.velocity_under(state, control);
+        let k2 = f(&axpy(state, 0.5 * h, &k1))?;
+        let k3 = f(&axpy(state, 0.5 * h, &k2))?;
+        let k4 = f(&axpy(state, h, &k3))?;
+        let next = [0, 1, 2].map(|i| state[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        Ok((next, h))
+    }
+}

@@ -1,0 +1,78 @@
+//! What a simulation records: one sample per step or output time.
+
+use crate::control::Control;
+use crate::hybrid::Mode;
+use crate::simulate::SimulationError;
+
+/// The closed loop at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Time t.
+    pub t: f64,
+    /// The state ξ in original coordinates.
+    pub xi: [f64; 3],
+    /// The error x = ξ − ξd (eq. 54).
+    pub x: [f64; 3],
+    /// The control applied at this instant.
+    pub control: Control,
+    /// α = arg x*.
+    pub alpha: f64,
+    /// β = arg g*2.
+    pub beta: f64,
+    /// ρα = ‖x*‖.
+    pub rho_alpha: f64,
+    /// The hybrid controller's mode (`None` for the original law).
+    pub mode: Option<Mode>,
+}
+
+impl Sample {
+    /// ‖x‖.
+    pub fn error_norm(&self) -> f64 {
+        let [a, b, c] = self.x;
+        (a * a + b * b + c * c).sqrt()
+    }
+}
+
+/// A simulated run: the samples, and why it stopped early, if it did.
+#[derive(Clone, Debug, Default)]
+pub struct Trajectory {
+    /// The recorded samples, in time order.
+    pub samples: Vec<Sample>,
+    /// Integration steps taken (accepted steps for an adaptive method).
+    pub steps: usize,
+    /// Steps rejected by an adaptive method's error control.
+    pub rejected: usize,
+    /// The error that ended the run before its horizon, if any.
+    pub stopped: Option<SimulationError>,
+}
+
+impl Trajectory {
+    /// The last sample.
+    pub fn last(&self) -> Option<&Sample> {
+        self.samples.last()
+    }
+
+    /// The sample nearest to time `t`.
+    pub fn at(&self, t: f64) -> Option<&Sample> {
+        self.samples
+            .iter()
+            .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+    }
+
+    /// The first time ‖x‖ falls below `threshold`, if it does.
+    pub fn first_time_below(&self, threshold: f64) -> Option<f64> {
+        self.samples
+            .iter()
+            .find(|s| s.error_norm() < threshold)
+            .map(|s| s.t)
+    }
+
+    /// The times at which the hybrid mode changed.
+    pub fn switch_times(&self) -> Vec<f64> {
+        self.samples
+            .windows(2)
+            .filter(|w| w[0].mode != w[1].mode)
+            .map(|w| w[1].t)
+            .collect()
+    }
+}
