@@ -17,7 +17,12 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod experiments;
+pub mod summary;
+
 use controller_macros::polar_controller;
+
+pub mod plot;
 
 polar_controller! {
     /// System A: the first-order chained form (eq. 52), g1 = [1, 0, 0],

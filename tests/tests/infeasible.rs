@@ -29,7 +29,7 @@ fn alpha_on_the_boundary_of_omega_is_rejected() {
     let a = SystemA::new(TARGET, Gains::PAPER).unwrap();
     match a.control(&[1.0, 2.0, 5.0]) {
         Err(ControlError::AlphaOutsideDomain { alpha, .. }) => {
-            assert_eq!(alpha, std::f64::consts::FRAC_PI_2)
+            assert_eq!(alpha, std::f64::consts::FRAC_PI_2);
         }
         other => panic!("{other:?}"),
     }

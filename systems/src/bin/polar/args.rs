@@ -1,0 +1,27 @@
+//! Argument types shared by the commands.
+
+use std::str::FromStr;
+
+/// Three comma-separated numbers: `1,4,6`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Vector3(pub(crate) [f64; 3]);
+
+impl FromStr for Vector3 {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Self, String> {
+        let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+        let [a, b, c] = parts.as_slice() else {
+            return Err(format!(
+                "expected three comma-separated numbers like `1,4,6`, got `{text}`"
+            ));
+        };
+        let number = |s: &str| {
+            s.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("`{s}` is not a finite number"))
+        };
+        Ok(Vector3([number(a)?, number(b)?, number(c)?]))
+    }
+}

@@ -1,0 +1,109 @@
+//! `polar reproduce`: every run of the paper's Section 5.3, with figures and summaries.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use controller_core::simulate::{Sample, Trajectory};
+use systems::experiments::{catalogue, Experiment, SystemKind};
+use systems::summary::{markdown, summarize, RunSummary};
+use systems::{plot, SystemA, SystemB};
+
+/// Where to write.
+#[derive(clap::Args)]
+pub(crate) struct Args {
+    /// Output directory for the figures, summary.md and summary.json.
+    #[arg(long, default_value = "reproduction")]
+    out: PathBuf,
+}
+
+/// The paths figures: file, title, and the runs drawn together.
+const PATH_FIGURES: [(&str, &str, &[&str]); 3] = [
+    (
+        "paths_A1_B1.svg",
+        "Paths of Sim A1 and B1 in ξ-space (Fig. 6)",
+        &["A1", "B1"],
+    ),
+    (
+        "paths_A3_m.svg",
+        "Sim A1 and A3: m = 1, 3, 9 (Fig. 11a)",
+        &["A3_m1", "A1", "A3_m9"],
+    ),
+    (
+        "paths_B3_c.svg",
+        "Sim B1 and B3: c = 0.05, 0.5, 1, 2 (Fig. 11b)",
+        &["B3_c0.05", "B1", "B3_c1", "B3_c2"],
+    ),
+];
+
+pub(crate) fn run(args: &Args) -> Result<(), String> {
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let started = Instant::now();
+    let experiments = catalogue();
+    let mut runs: Vec<(Experiment, Trajectory)> = Vec::with_capacity(experiments.len());
+    for (i, experiment) in experiments.into_iter().enumerate() {
+        let clock = Instant::now();
+        let trajectory = experiment
+            .run()
+            .map_err(|e| format!("{}: {e}", experiment.name))?;
+        let figure = args.out.join(format!("{}.svg", experiment.name));
+        let title = format!("Sim {}: {}", experiment.name, experiment.claim);
+        plot::four_panel(&figure, &title, &trajectory).map_err(|e| e.to_string())?;
+        let last = trajectory.last().map_or(f64::NAN, Sample::error_norm);
+        eprintln!(
+            "[{:2}/{}] {:<24} {:>7.1} ms  ‖x(end)‖ = {last:.2e}{}",
+            i + 1,
+            catalogue().len(),
+            experiment.name,
+            clock.elapsed().as_secs_f64() * 1e3,
+            trajectory
+                .stopped
+                .map_or(String::new(), |e| format!("  stopped {e}")),
+        );
+        runs.push((experiment, trajectory));
+    }
+    write_paths(&args.out, &runs)?;
+    let summaries: Vec<RunSummary> = runs
+        .iter()
+        .map(|(e, t)| summarize(e, omega_of(e.system), t))
+        .collect();
+    write_summaries(&args.out, &summaries)?;
+    println!("{}", markdown(&summaries));
+    eprintln!(
+        "{} runs in {:.2} s; figures, summary.md and summary.json in {}",
+        runs.len(),
+        started.elapsed().as_secs_f64(),
+        args.out.display()
+    );
+    Ok(())
+}
+
+fn omega_of(system: SystemKind) -> controller_core::angle::Omega {
+    match system {
+        SystemKind::A => SystemA::OMEGA,
+        SystemKind::B => SystemB::OMEGA,
+    }
+}
+
+fn write_paths(out: &Path, runs: &[(Experiment, Trajectory)]) -> Result<(), String> {
+    for (file, title, names) in PATH_FIGURES {
+        let selected: Vec<(&str, &Trajectory)> = names
+            .iter()
+            .filter_map(|name| runs.iter().find(|(e, _)| e.name == *name))
+            .map(|(e, t)| (e.name.as_str(), t))
+            .collect();
+        let target = runs[0].0.target;
+        plot::paths(&out.join(file), title, target, &selected).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+fn write_summaries(out: &Path, summaries: &[RunSummary]) -> Result<(), String> {
+    let json = serde_json::json!({ "runs": summaries });
+    let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+    let write = |name: &str, contents: &str| {
+        std::fs::write(out.join(name), contents).map_err(|e| format!("cannot write {name}: {e}"))
+    };
+    write("summary.json", &text)?;
+    write("summary.md", &markdown(summaries))
+}

@@ -1,0 +1,262 @@
+//! `polar simulate`: one run from flags, written as CSV, JSON and a figure.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use controller_core::angle::Omega;
+use controller_core::hybrid::{Hybrid, Mode};
+use controller_core::simulate::{Coordinates, Trajectory};
+use controller_core::{ControlError, Gains, PolarSystem};
+use systems::experiments::{Experiment, Integrator, SystemKind};
+use systems::summary::summarize;
+use systems::{plot, SystemA, SystemB};
+
+use crate::args::Vector3;
+
+/// One run of System A or B.
+#[derive(clap::Args)]
+pub(crate) struct Args {
+    /// The system: `a` (eq. 52) or `b` (eq. 53).
+    #[arg(long, value_parser = parse_system)]
+    system: SystemKind,
+    /// The initial state ξ(0), e.g. `1,4,6` (or `-1,4,6`).
+    #[arg(long, allow_hyphen_values = true)]
+    xi0: Vector3,
+    /// The target ξd.
+    #[arg(long, default_value = "3,2,4", allow_hyphen_values = true)]
+    target: Vector3,
+    /// Gain k1.
+    #[arg(long, default_value_t = Gains::PAPER.k1)]
+    k1: f64,
+    /// Gain k2.
+    #[arg(long, default_value_t = Gains::PAPER.k2)]
+    k2: f64,
+    /// Exponent m (odd).
+    #[arg(long, default_value_t = Gains::PAPER.m)]
+    m: u32,
+    /// Gain c.
+    #[arg(long, default_value_t = Gains::PAPER.c)]
+    c: f64,
+    /// The horizon, s.
+    #[arg(long, default_value_t = 15.0)]
+    horizon: f64,
+    /// `rk4` (fixed step --dt) or `dopri` (adaptive, --rtol, --atol).
+    #[arg(long, default_value = "rk4", value_parser = ["rk4", "dopri"])]
+    integrator: String,
+    /// RK4 step, s.
+    #[arg(long, default_value_t = 1e-3)]
+    dt: f64,
+    /// Dormand–Prince relative tolerance.
+    #[arg(long, default_value_t = 1e-10)]
+    rtol: f64,
+    /// Dormand–Prince absolute tolerance.
+    #[arg(long, default_value_t = 1e-14)]
+    atol: f64,
+    /// Use the hybrid law with this dead zone ε (Proposition 4).
+    #[arg(long)]
+    hybrid: Option<f64>,
+    /// Leave the dead zone only above this ρα (hysteresis; needs --hybrid).
+    #[arg(long, requires = "hybrid")]
+    hysteresis: Option<f64>,
+    /// Integrate `original` coordinates ξ or the `error` x = ξ − ξd.
+    #[arg(long, default_value = "original", value_parser = ["original", "error"])]
+    coordinates: String,
+    /// Recording interval, s.
+    #[arg(long, default_value_t = 0.01)]
+    every: f64,
+    /// Write the samples as CSV here.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Write the samples and a summary as JSON here.
+    #[arg(long)]
+    json: Option<PathBuf>,
+    /// Write the four-panel figure here.
+    #[arg(long)]
+    svg: Option<PathBuf>,
+}
+
+fn parse_system(text: &str) -> Result<SystemKind, String> {
+    match text {
+        "a" | "A" => Ok(SystemKind::A),
+        "b" | "B" => Ok(SystemKind::B),
+        _ => Err(format!("unknown system `{text}`; expected `a` or `b`")),
+    }
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), String> {
+    let experiment = experiment(args)?;
+    feasible(&experiment)?;
+    let trajectory = experiment.run().map_err(|e| e.to_string())?;
+    let summary = summarize(&experiment, omega(experiment.system), &trajectory);
+    if let Some(path) = &args.csv {
+        std::fs::write(path, csv(&trajectory))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if let Some(path) = &args.json {
+        let json = serde_json::json!({ "summary": summary, "samples": samples_json(&trajectory) });
+        let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+        std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    if let Some(path) = &args.svg {
+        plot::four_panel(
+            path,
+            &format!("System {:?} from {:?}", experiment.system, experiment.xi0),
+            &trajectory,
+        )
+        .map_err(|e| e.to_string())?;
+    }
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?
+    );
+    match trajectory.stopped {
+        Some(error) => Err(format!("the run stopped early {error}")),
+        None => Ok(()),
+    }
+}
+
+/// The run the flags describe.
+fn experiment(args: &Args) -> Result<Experiment, String> {
+    if !(args.horizon.is_finite() && args.horizon > 0.0) {
+        return Err(format!("--horizon must be positive, got {}", args.horizon));
+    }
+    if !(args.every.is_finite() && args.every > 0.0) {
+        return Err(format!("--every must be positive, got {}", args.every));
+    }
+    let integrator = match args.integrator.as_str() {
+        "rk4" if args.dt.is_finite() && args.dt > 0.0 => Integrator::Rk4 { dt: args.dt },
+        "rk4" => return Err(format!("--dt must be positive, got {}", args.dt)),
+        _ if args.rtol > 0.0 && args.atol > 0.0 => Integrator::DormandPrince {
+            rtol: args.rtol,
+            atol: args.atol,
+        },
+        _ => return Err("--rtol and --atol must be positive".to_owned()),
+    };
+    let hybrid = match (args.hybrid, args.hysteresis) {
+        (Some(eps), out) => {
+            Some(Hybrid::with_hysteresis(eps, out.unwrap_or(eps)).map_err(|e| e.to_string())?)
+        }
+        (None, _) => None,
+    };
+    let coordinates = if args.coordinates == "error" {
+        Coordinates::Error
+    } else {
+        Coordinates::Original
+    };
+    let gains = Gains {
+        k1: args.k1,
+        k2: args.k2,
+        m: args.m,
+        c: args.c,
+    };
+    Ok(Experiment {
+        target: args.target.0,
+        horizon: args.horizon,
+        hybrid,
+        coordinates,
+        integrator,
+        every: args.every,
+        ..Experiment::paper("simulate", "", args.system, args.xi0.0).with_gains(gains)
+    })
+}
+
+fn omega(system: SystemKind) -> Omega {
+    match system {
+        SystemKind::A => SystemA::OMEGA,
+        SystemKind::B => SystemB::OMEGA,
+    }
+}
+
+/// Whether the controller is defined at ξ(0), and if not, what is wrong and what would do.
+fn feasible(experiment: &Experiment) -> Result<(), String> {
+    let (xi0, target) = (experiment.xi0, experiment.target);
+    if experiment.system == SystemKind::B && xi0[0].signum() != target[0].signum() {
+        return Err(format!(
+            "System B needs sgn ξ1(0) = sgn ξd1 (eq. 70): A5 fails across ξ1 = 0; \
+             got ξ1(0) = {}, ξd1 = {}",
+            xi0[0], target[0]
+        ));
+    }
+    let at_start = match experiment.system {
+        SystemKind::A => check_start(
+            &SystemA::new(target, experiment.gains).map_err(|e| e.to_string())?,
+            xi0,
+        ),
+        SystemKind::B => check_start(
+            &SystemB::new(target, experiment.gains).map_err(|e| e.to_string())?,
+            xi0,
+        ),
+    };
+    let hybrid_start = experiment
+        .hybrid
+        .map(|h| h.initial_mode(rho_alpha(xi0, target)));
+    match at_start {
+        // the hybrid law starts in its local mode near ρα = 0, where the polar law is not needed
+        Err(_) if hybrid_start == Some(Mode::Local) => Ok(()),
+        other => other,
+    }
+}
+
+fn rho_alpha(xi: [f64; 3], target: [f64; 3]) -> f64 {
+    (xi[1] - target[1]).hypot(xi[2] - target[2])
+}
+
+fn check_start<S: PolarSystem>(system: &S, xi0: [f64; 3]) -> Result<(), String> {
+    let omega = system.omega();
+    let suggestion = format!(
+        "feasible initial states have ρα(0) > 0, α(0) ∈ Ω ∪ Ω′ with Ω = {omega} and \
+         Ω′ = (Ω ⊕ π) − Ω, and β(0) ∈ Ω"
+    );
+    match system.control(&xi0) {
+        Ok(_) => Ok(()),
+        Err(ControlError::RhoAlphaZero) => Err(format!(
+            "ρα(0) = 0: (ξ2, ξ3) equals the target's, so α(0) is undefined; {suggestion}"
+        )),
+        Err(error) => Err(format!(
+            "the controller is not defined at ξ(0) = {xi0:?}: {error}; {suggestion}"
+        )),
+    }
+}
+
+/// The samples as CSV.
+fn csv(trajectory: &Trajectory) -> String {
+    let mut text = String::from("t,xi1,xi2,xi3,x1,x2,x3,u1,u2,alpha,beta,rho_alpha,mode\n");
+    for s in &trajectory.samples {
+        let mode = match s.mode {
+            None => "",
+            Some(Mode::Polar) => "polar",
+            Some(Mode::Local) => "local",
+        };
+        let _ = writeln!(
+            text,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{mode}",
+            s.t,
+            s.xi[0],
+            s.xi[1],
+            s.xi[2],
+            s.x[0],
+            s.x[1],
+            s.x[2],
+            s.control.u1,
+            s.control.u2,
+            s.alpha,
+            s.beta,
+            s.rho_alpha
+        );
+    }
+    text
+}
+
+fn samples_json(trajectory: &Trajectory) -> serde_json::Value {
+    trajectory
+        .samples
+        .iter()
+        .map(|s| {
+            serde_json::json!({
+                "t": s.t, "xi": s.xi, "x": s.x, "u1": s.control.u1, "u2": s.control.u2,
+                "alpha": s.alpha, "beta": s.beta, "rho_alpha": s.rho_alpha,
+                "mode": s.mode.map(|m| if m == Mode::Polar { "polar" } else { "local" }),
+            })
+        })
+        .collect()
+}

@@ -1,0 +1,214 @@
+//! The paper's experiments (Section 5.3), as data, and running them.
+
+use controller_core::hybrid::Hybrid;
+use controller_core::simulate::{ClosedLoop, Coordinates, DormandPrince, Output, Rk4, Trajectory};
+use controller_core::{ConfigError, Gains, PolarSystem};
+
+use crate::{SystemA, SystemB};
+
+/// The paper's target ξd.
+pub const TARGET: [f64; 3] = [3.0, 2.0, 4.0];
+
+/// ξ(0) of Sim A1, B1: on the line α = β = π/4.
+pub const XI0_OMEGA: [f64; 3] = [1.0, 4.0, 6.0];
+
+/// ξ(0) of Sim A2, B2: α ∈ Ω′.
+pub const XI0_OPPOSITE: [f64; 3] = [1.0, -1.0, 2.0];
+
+/// Which of the paper's systems.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+pub enum SystemKind {
+    /// System A, eq. (52).
+    A,
+    /// System B, eq. (53).
+    B,
+}
+
+/// How to integrate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Integrator {
+    /// Fixed-step RK4.
+    Rk4 {
+        /// The step.
+        dt: f64,
+    },
+    /// Adaptive Dormand–Prince 5(4).
+    DormandPrince {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance.
+        atol: f64,
+    },
+}
+
+impl Integrator {
+    /// The integrator of the reproduction: RK4 at 1 ms. (Dormand–Prince at rtol 1e-10
+    /// agrees to 1e-7 on the 15 s runs, but on the destabilised long run, whose vector
+    /// field is rounding noise near the target, its step control rejects millions of
+    /// steps.)
+    pub const REPRODUCTION: Integrator = Integrator::Rk4 { dt: 1e-3 };
+}
+
+/// One simulation: a system, where it starts and goes, with which law, for how long.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Experiment {
+    /// The run's name (the JSON summary's key).
+    pub name: String,
+    /// What the paper says of it.
+    pub claim: &'static str,
+    /// The system.
+    pub system: SystemKind,
+    /// ξ(0).
+    pub xi0: [f64; 3],
+    /// ξd.
+    pub target: [f64; 3],
+    /// The gains.
+    pub gains: Gains,
+    /// The horizon, s.
+    pub horizon: f64,
+    /// The hybrid switch, if the hybrid law is used.
+    pub hybrid: Option<Hybrid>,
+    /// The coordinates the state is integrated in.
+    pub coordinates: Coordinates,
+    /// The integrator.
+    pub integrator: Integrator,
+    /// The recording interval, s.
+    pub every: f64,
+}
+
+impl Experiment {
+    /// A 15 s run of the original law at the paper's gains, target and integrator.
+    pub fn paper(name: &str, claim: &'static str, system: SystemKind, xi0: [f64; 3]) -> Self {
+        Experiment {
+            name: name.to_owned(),
+            claim,
+            system,
+            xi0,
+            target: TARGET,
+            gains: Gains::PAPER,
+            horizon: 15.0,
+            hybrid: None,
+            coordinates: Coordinates::Original,
+            integrator: Integrator::REPRODUCTION,
+            every: 0.01,
+        }
+    }
+
+    /// The same run with other gains.
+    pub fn with_gains(self, gains: Gains) -> Self {
+        Experiment { gains, ..self }
+    }
+
+    /// The same run for `horizon` seconds.
+    pub fn for_seconds(self, horizon: f64) -> Self {
+        Experiment { horizon, ..self }
+    }
+
+    /// Simulates the run.
+    pub fn run(&self) -> Result<Trajectory, ConfigError> {
+        match self.system {
+            SystemKind::A => Ok(self.simulate(&SystemA::new(self.target, self.gains)?)),
+            SystemKind::B => Ok(self.simulate(&SystemB::new(self.target, self.gains)?)),
+        }
+    }
+
+    fn simulate<S: PolarSystem>(&self, system: &S) -> Trajectory {
+        let mut closed_loop = ClosedLoop::new(system).in_coordinates(self.coordinates);
+        if let Some(hybrid) = self.hybrid {
+            closed_loop = closed_loop.with_hybrid(hybrid);
+        }
+        let output = Output::Every(self.every);
+        match self.integrator {
+            Integrator::Rk4 { dt } => Rk4 { dt }.run(&closed_loop, self.xi0, self.horizon, output),
+            Integrator::DormandPrince { rtol, atol } => {
+                DormandPrince::new(rtol, atol).run(&closed_loop, self.xi0, self.horizon, output)
+            }
+        }
+    }
+}
+
+/// The runs of the paper's Section 5.3, in its order, and the precision study of the long
+/// run (the original law integrated in the error coordinates x instead of ξ).
+pub fn catalogue() -> Vec<Experiment> {
+    use SystemKind::{A, B};
+    let paper = Experiment::paper;
+    let long = |name: &str, claim| paper(name, claim, B, XI0_OMEGA).for_seconds(60.0);
+    vec![
+        paper(
+            "A1",
+            "α, β ∈ Ω; errors → 0 without oscillation; u bounded → 0 (Fig. 2)",
+            A,
+            XI0_OMEGA,
+        ),
+        paper("A2", "α ∈ Ω′, β ∈ Ω; α ⊖ β → ±π (Fig. 4)", A, XI0_OPPOSITE),
+        paper(
+            "A3_m1",
+            "m = 1: faster, less smooth path (Figs 7, 11a)",
+            A,
+            XI0_OMEGA,
+        )
+        .with_gains(Gains {
+            m: 1,
+            ..Gains::PAPER
+        }),
+        paper(
+            "A3_m9",
+            "m = 9: slightly slower, smoother path (Figs 8, 11a)",
+            A,
+            XI0_OMEGA,
+        )
+        .with_gains(Gains {
+            m: 9,
+            ..Gains::PAPER
+        }),
+        paper(
+            "B1",
+            "α, β ∈ Ω; errors → 0 without oscillation (Fig. 3)",
+            B,
+            XI0_OMEGA,
+        ),
+        paper("B2", "α ∈ Ω′; α ⊖ β → ±π (Fig. 5)", B, XI0_OPPOSITE),
+        paper(
+            "B3_c0.05",
+            "c = 0.05: oscillates, u spikes near β ≈ π/2 (Fig. 9)",
+            B,
+            XI0_OMEGA,
+        )
+        .with_gains(Gains {
+            c: 0.05,
+            ..Gains::PAPER
+        }),
+        paper(
+            "B3_c1",
+            "c = 1: no overshoot, slower (Fig. 10)",
+            B,
+            XI0_OMEGA,
+        )
+        .with_gains(Gains {
+            c: 1.0,
+            ..Gains::PAPER
+        }),
+        paper("B3_c2", "c = 2 (named in the text)", B, XI0_OMEGA).with_gains(Gains {
+            c: 2.0,
+            ..Gains::PAPER
+        }),
+        long(
+            "B1_long_original",
+            "destabilises after ~18 s in double precision (Fig. 12)",
+        ),
+        Experiment {
+            hybrid: Some(Hybrid::switch(1e-3).expect("a valid switch")),
+            ..long(
+                "B1_long_hybrid",
+                "switches after ~10 s, then x1 → 0 (Fig. 13)",
+            )
+        },
+        Experiment {
+            coordinates: Coordinates::Error,
+            ..long(
+                "B1_long_original_error",
+                "the original law, integrating x instead of ξ",
+            )
+        },
+    ]
+}

@@ -1,0 +1,185 @@
+//! The numbers of a run a control engineer reads first, for `summary.json` and
+//! `summary.md`. The JSON is a documented interface: see `docs/reproduction.md`.
+
+use std::collections::BTreeMap;
+
+use controller_core::angle::{ominus, Branch, Omega};
+use controller_core::simulate::{Sample, Trajectory};
+use serde::Serialize;
+
+use crate::experiments::{Experiment, SystemKind};
+
+/// Times at which ‖x‖ is reported, s.
+pub const NORM_TIMES: [f64; 3] = [5.0, 10.0, 15.0];
+
+/// Thresholds whose first crossing by ‖x‖ is reported.
+pub const THRESHOLDS: [(&str, f64); 3] = [("1e-2", 1e-2), ("1e-3", 1e-3), ("1e-6", 1e-6)];
+
+/// The gains, as written to JSON.
+#[derive(Clone, Debug, Serialize)]
+pub struct GainsJson {
+    /// k1.
+    pub k1: f64,
+    /// k2.
+    pub k2: f64,
+    /// m.
+    pub m: u32,
+    /// c.
+    pub c: f64,
+}
+
+/// One run's summary.
+#[derive(Clone, Debug, Serialize)]
+pub struct RunSummary {
+    /// The run's name, e.g. `A1`.
+    pub name: String,
+    /// `"A"` or `"B"`.
+    pub system: SystemKind,
+    /// ξ(0).
+    pub xi0: [f64; 3],
+    /// ξd.
+    pub target: [f64; 3],
+    /// The gains.
+    pub gains: GainsJson,
+    /// The hybrid dead zone ε (entering threshold), or null for the original law.
+    pub hybrid_eps: Option<f64>,
+    /// `"original"` (ξ integrated) or `"error"` (x integrated).
+    pub coordinates: &'static str,
+    /// The horizon, s.
+    pub horizon: f64,
+    /// ‖x‖ at 5, 10 and 15 s (null past the end of the run).
+    pub norm_x_at: BTreeMap<String, Option<f64>>,
+    /// ‖x‖ at the end.
+    pub final_norm_x: Option<f64>,
+    /// The first time ‖x‖ < 1e-2, 1e-3, 1e-6 (null if never).
+    pub first_time_below: BTreeMap<String, Option<f64>>,
+    /// max |u1| over the run.
+    pub max_abs_u1: f64,
+    /// max |u2| over the run.
+    pub max_abs_u2: f64,
+    /// Where α stayed while ρα > 0: `"Omega"`, `"Omega'"`, or `"mixed"`.
+    pub alpha_set: &'static str,
+    /// α ⊖ β at the end, rad.
+    pub final_alpha_minus_beta: Option<f64>,
+    /// Sign changes of x1: a measure of oscillation.
+    pub x1_sign_changes: usize,
+    /// The first hybrid mode change, s (null for none).
+    pub switch_time: Option<f64>,
+    /// Hybrid mode changes in all.
+    pub switches: usize,
+    /// Why the run stopped early, if it did.
+    pub stopped: Option<String>,
+}
+
+/// The summary of `run`, the trajectory of `experiment`.
+pub fn summarize(experiment: &Experiment, omega: Omega, run: &Trajectory) -> RunSummary {
+    let g = experiment.gains;
+    let last = run.last();
+    let switches = run.switch_times();
+    RunSummary {
+        name: experiment.name.clone(),
+        system: experiment.system,
+        xi0: experiment.xi0,
+        target: experiment.target,
+        gains: GainsJson {
+            k1: g.k1,
+            k2: g.k2,
+            m: g.m,
+            c: g.c,
+        },
+        hybrid_eps: experiment.hybrid.map(|h| h.eps_in),
+        coordinates: match experiment.coordinates {
+            controller_core::simulate::Coordinates::Original => "original",
+            controller_core::simulate::Coordinates::Error => "error",
+        },
+        horizon: experiment.horizon,
+        norm_x_at: NORM_TIMES
+            .iter()
+            .map(|&t| (format!("{t}"), norm_at(run, t)))
+            .collect(),
+        final_norm_x: last.map(Sample::error_norm),
+        first_time_below: THRESHOLDS
+            .iter()
+            .map(|&(key, threshold)| (key.to_owned(), run.first_time_below(threshold)))
+            .collect(),
+        max_abs_u1: max_abs(run, |s| s.control.u1),
+        max_abs_u2: max_abs(run, |s| s.control.u2),
+        alpha_set: alpha_set(omega, run),
+        final_alpha_minus_beta: last.map(|s| ominus(s.alpha, s.beta)),
+        x1_sign_changes: sign_changes(run),
+        switch_time: switches.first().copied(),
+        switches: switches.len(),
+        stopped: run.stopped.map(|e| e.to_string()),
+    }
+}
+
+/// ‖x‖ at the recorded time nearest `t`, if the run reached it.
+fn norm_at(run: &Trajectory, t: f64) -> Option<f64> {
+    let sample = run.at(t)?;
+    ((sample.t - t).abs() < 1e-6).then(|| sample.error_norm())
+}
+
+fn max_abs(run: &Trajectory, value: impl Fn(&Sample) -> f64) -> f64 {
+    run.samples
+        .iter()
+        .map(|s| value(s).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Where α stayed while it was defined.
+fn alpha_set(omega: Omega, run: &Trajectory) -> &'static str {
+    let mut branches = run
+        .samples
+        .iter()
+        .filter(|s| s.rho_alpha > 0.0)
+        .map(|s| omega.branch(s.alpha));
+    let Some(first) = branches.next() else {
+        return "mixed";
+    };
+    match (first, branches.all(|b| b == first)) {
+        (Some(Branch::Omega), true) => "Omega",
+        (Some(Branch::Opposite), true) => "Omega'",
+        _ => "mixed",
+    }
+}
+
+/// Sign changes of x1 along the run (exact zeros skipped).
+fn sign_changes(run: &Trajectory) -> usize {
+    let signs: Vec<bool> = run
+        .samples
+        .iter()
+        .filter(|s| s.x[0] != 0.0)
+        .map(|s| s.x[0] > 0.0)
+        .collect();
+    signs.windows(2).filter(|w| w[0] != w[1]).count()
+}
+
+/// `summary.md`: one table of the runs.
+pub fn markdown(runs: &[RunSummary]) -> String {
+    let mut text = String::from(
+        "# Reproduction summary\n\n\
+         | run | ‖x(5)‖ | ‖x(10)‖ | ‖x(15)‖ | ‖x(end)‖ | t(‖x‖<1e-6) | max\\|u1\\| | max\\|u2\\| | α in | α ⊖ β end | x1 sign changes | switch |\n\
+         |---|---|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let number = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.3e}"));
+    let time = |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{v:.2} s"));
+    for run in runs {
+        text += &format!(
+            "| {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {} | {} | {} | {} |\n",
+            run.name,
+            number(run.norm_x_at["5"]),
+            number(run.norm_x_at["10"]),
+            number(run.norm_x_at["15"]),
+            number(run.final_norm_x),
+            time(run.first_time_below["1e-6"]),
+            run.max_abs_u1,
+            run.max_abs_u2,
+            run.alpha_set,
+            run.final_alpha_minus_beta
+                .map_or("—".to_owned(), |v| format!("{v:.4}")),
+            run.x1_sign_changes,
+            time(run.switch_time),
+        );
+    }
+    text
+}

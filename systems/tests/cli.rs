@@ -1,0 +1,218 @@
+//! The `polar` program, run as a user would.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn polar(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args(args)
+        .output()
+        .expect("polar runs")
+}
+
+fn stdout(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stdout).into_owned()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// A fresh directory for one test's files.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("polar-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn analyze_shows_the_papers_roots() {
+    let output = polar(&["analyze"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    assert!(text.contains("λ = -1.000000, -2.000000"), "{text}");
+    assert!(text.contains("ω0 = k2/√c = 1.414214"), "{text}");
+}
+
+#[test]
+fn analyze_tunes_gains_for_a_frequency_and_damping() {
+    let output = polar(&["analyze", "--omega0", "2", "--zeta", "0.7"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    assert!(text.contains("k1 = 2 ζ ω0 = 2.8"), "{text}");
+    assert!(text.contains("c = (k2/ω0)² = 0.25"), "{text}");
+    assert!(text.contains("ζ = k1 √c / (2 k2) = 0.700000"), "{text}");
+}
+
+#[test]
+fn simulate_writes_csv_json_and_svg() {
+    let dir = scratch("simulate");
+    let (csv, json, svg) = (
+        dir.join("run.csv"),
+        dir.join("run.json"),
+        dir.join("run.svg"),
+    );
+    let output = polar(&[
+        "simulate",
+        "--system",
+        "a",
+        "--xi0",
+        "1,4,6",
+        "--horizon",
+        "2",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let csv = std::fs::read_to_string(csv).unwrap();
+    assert!(csv.starts_with("t,xi1,xi2,xi3,x1,x2,x3,u1,u2,alpha,beta,rho_alpha,mode\n"));
+    assert_eq!(csv.lines().count(), 1 + 201, "a header and 201 samples");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+    assert_eq!(json["samples"].as_array().unwrap().len(), 201);
+    assert_eq!(json["summary"]["system"], "A");
+    assert!(std::fs::read_to_string(svg).unwrap().starts_with("<svg"));
+}
+
+#[test]
+fn simulate_with_the_hybrid_law_switches() {
+    let output = polar(&[
+        "simulate",
+        "--system",
+        "b",
+        "--xi0",
+        "1,4,6",
+        "--horizon",
+        "12",
+        "--hybrid",
+        "1e-3",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let summary: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    assert_eq!(summary["switches"], 1);
+    assert_eq!(summary["hybrid_eps"], 1e-3);
+}
+
+#[test]
+fn an_initial_state_on_the_target_line_is_explained() {
+    let output = polar(&["simulate", "--system", "a", "--xi0", "1,2,4"]);
+    assert_eq!(output.status.code(), Some(1));
+    let text = stderr(&output);
+    assert!(text.contains("ρα(0) = 0"), "{text}");
+    assert!(
+        text.contains("feasible initial states have ρα(0) > 0"),
+        "{text}"
+    );
+}
+
+#[test]
+fn system_b_across_its_sign_condition_is_explained() {
+    let output = polar(&["simulate", "--system", "b", "--xi0", "-1,4,6"]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(
+        stderr(&output).contains("sgn ξ1(0) = sgn ξd1 (eq. 70)"),
+        "{}",
+        stderr(&output)
+    );
+}
+
+#[test]
+fn alpha_outside_both_intervals_is_explained() {
+    // System B: α(0) = −π/4 is in neither (0, π/2) nor (−π, −π/2)
+    let output = polar(&["simulate", "--system", "b", "--xi0", "1,3,3"]);
+    assert_eq!(output.status.code(), Some(1));
+    let text = stderr(&output);
+    assert!(text.contains("lies in neither Ω"), "{text}");
+    assert!(text.contains("α(0) ∈ Ω ∪ Ω′"), "{text}");
+}
+
+#[test]
+fn bad_flags_are_usage_errors() {
+    for args in [
+        &["simulate", "--system", "c", "--xi0", "1,4,6"][..],
+        &["simulate", "--system", "a", "--xi0", "1,4"],
+        &["simulate", "--system", "a", "--xi0", "1,4,x"],
+        &["simulate", "--system", "a"],
+        &["analyze", "--omega0", "1"],
+    ] {
+        let output = polar(args);
+        assert_eq!(
+            output.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            stderr(&output)
+        );
+    }
+    let output = polar(&["simulate", "--system", "a", "--xi0", "1,4,6", "--m", "2"]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(
+        stderr(&output).contains("gain `m` must be odd"),
+        "{}",
+        stderr(&output)
+    );
+}
+
+#[test]
+fn reproduce_writes_every_figure_and_the_summaries() {
+    let dir = scratch("reproduce");
+    let output = polar(&["reproduce", "--out", dir.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let names: Vec<&str> = json["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["name"].as_str().unwrap())
+        .collect();
+    for name in [
+        "A1",
+        "A2",
+        "A3_m1",
+        "A3_m9",
+        "B1",
+        "B2",
+        "B3_c0.05",
+        "B3_c1",
+        "B3_c2",
+        "B1_long_original",
+        "B1_long_hybrid",
+    ] {
+        assert!(names.contains(&name), "{name} missing from {names:?}");
+        assert!(dir.join(format!("{name}.svg")).exists(), "{name}.svg");
+    }
+    let a1 = &json["runs"][0];
+    for key in [
+        "xi0",
+        "target",
+        "gains",
+        "hybrid_eps",
+        "norm_x_at",
+        "first_time_below",
+        "max_abs_u1",
+        "max_abs_u2",
+        "alpha_set",
+        "final_alpha_minus_beta",
+        "switch_time",
+    ] {
+        assert!(a1.get(key).is_some(), "{key}");
+    }
+    assert!(a1["norm_x_at"]["15"].as_f64().unwrap() < 1e-5);
+    for figure in [
+        "paths_A1_B1.svg",
+        "paths_A3_m.svg",
+        "paths_B3_c.svg",
+        "summary.md",
+    ] {
+        assert!(dir.join(figure).exists(), "{figure}");
+    }
+    assert!(
+        stdout(&output).contains("| A1 |"),
+        "the summary table is printed"
+    );
+}
