@@ -60,6 +60,23 @@ fn the_basic_runs_reach_1e_5_by_15_s() {
 }
 
 #[test]
+fn the_decay_rate_is_the_slowest_root_and_1e_6_comes_after_15_s() {
+    // λ = −1, −2 for the paper's gains: asymptotically ‖x‖ ∝ e^(−t)
+    for name in ["A1", "A2", "B1", "B2"] {
+        let norm = &run(name).1.norm_x_at;
+        let rate = (norm["10"].unwrap() / norm["15"].unwrap()).ln() / 5.0;
+        assert!((rate - 1.0).abs() < 0.02, "{name}: decay rate {rate}");
+    }
+    let mut a1 = catalogue().into_iter().find(|e| e.name == "A1").unwrap();
+    a1.horizon = 20.0;
+    let crossing = a1.run().unwrap().first_time_below(1e-6).unwrap();
+    assert!(
+        (15.0..16.0).contains(&crossing),
+        "A1 reaches 1e-6 at {crossing} s"
+    );
+}
+
+#[test]
 fn alpha_stays_in_its_interval_and_alpha_minus_beta_settles() {
     for (name, set, limit) in [
         ("A1", "Omega", 0.0),

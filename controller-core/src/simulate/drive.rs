@@ -79,11 +79,22 @@ fn next_stop(t: f64, horizon: f64, output: Output, grid_index: &mut u64) -> f64 
     match output {
         Output::Steps => horizon,
         Output::Every(interval) => {
-            while (*grid_index as f64) * interval <= t {
+            while grid_time(*grid_index, interval) <= t {
                 *grid_index += 1;
             }
-            ((*grid_index as f64) * interval).min(horizon)
+            grid_time(*grid_index, interval).min(horizon)
         }
+    }
+}
+
+/// The `index`-th output time: `index / rate` when the rate 1/interval is a whole number,
+/// so 837 × 0.01 s is written 8.37, not 8.370000000000001.
+fn grid_time(index: u64, interval: f64) -> f64 {
+    let rate = 1.0 / interval;
+    if rate.fract() == 0.0 {
+        index as f64 / rate
+    } else {
+        index as f64 * interval
     }
 }
 
