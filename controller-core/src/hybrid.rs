@@ -95,3 +95,32 @@ impl Hybrid {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_band_must_be_positive_and_ordered() {
+        assert!(Hybrid::switch(1e-3).is_ok());
+        for (eps_in, eps_out) in [
+            (0.0, 1.0),
+            (-1e-3, 1e-3),
+            (2e-3, 1e-3),
+            (f64::NAN, 1.0),
+            (1e-3, f64::INFINITY),
+        ] {
+            let error = Hybrid::with_hysteresis(eps_in, eps_out).unwrap_err();
+            assert!(error.to_string().contains("0 < ε_in ≤ ε_out"), "{error}");
+        }
+    }
+
+    #[test]
+    fn the_bare_switch_has_no_band() {
+        let hybrid = Hybrid::switch(1e-3).unwrap();
+        assert_eq!(hybrid.initial_mode(0.5e-3), Mode::Local);
+        assert_eq!(hybrid.next_mode(Mode::Local, 1.0001e-3), Mode::Polar);
+        assert_eq!(hybrid.next_mode(Mode::Polar, 0.9999e-3), Mode::Local);
+        assert_eq!(hybrid.next_mode(Mode::Polar, 1e-3), Mode::Polar);
+    }
+}

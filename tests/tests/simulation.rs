@@ -97,3 +97,125 @@ fn a1_converges_in_either_coordinates() {
         assert!(last.error_norm() < 1e-5);
     }
 }
+
+/// System A whose controller refuses states with ξ1 > 2, to end a run midway.
+struct Fenced(SystemA);
+
+impl PolarSystem for Fenced {
+    fn name(&self) -> &'static str {
+        "Fenced"
+    }
+    fn target(&self) -> [f64; 3] {
+        self.0.target()
+    }
+    fn gains(&self) -> Gains {
+        self.0.gains()
+    }
+    fn omega(&self) -> controller_core::angle::Omega {
+        SystemA::OMEGA
+    }
+    fn beta0(&self) -> f64 {
+        self.0.beta0()
+    }
+    fn g1(&self, xi: &[f64; 3]) -> [f64; 3] {
+        self.0.g1(xi)
+    }
+    fn g2(&self, xi: &[f64; 3]) -> [f64; 3] {
+        self.0.g2(xi)
+    }
+    fn h1(&self, xi: &[f64; 3]) -> f64 {
+        self.0.h1(xi)
+    }
+    fn h2(&self, xi: &[f64; 3]) -> f64 {
+        self.0.h2(xi)
+    }
+    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
+        self.0.gamma(alpha, beta)
+    }
+    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
+        self.0.gamma_dalpha(alpha, beta)
+    }
+    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
+        self.0.gamma_dbeta(alpha, beta)
+    }
+    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
+        self.0.sin_over_gamma(alpha, beta)
+    }
+    fn polar(&self, xi: &[f64; 3]) -> controller_core::Polar {
+        self.0.polar(xi)
+    }
+    fn control(
+        &self,
+        xi: &[f64; 3],
+    ) -> Result<controller_core::Control, controller_core::ControlError> {
+        if xi[0] > 2.0 {
+            return Err(controller_core::ControlError::GammaDbetaVanishes);
+        }
+        self.0.control(xi)
+    }
+}
+
+#[test]
+fn a_control_error_mid_run_ends_it_with_the_samples_so_far() {
+    let fenced = Fenced(SystemA::new(TARGET, Gains::PAPER).unwrap());
+    for run in [
+        Rk4 { dt: 1e-3 }.run(&ClosedLoop::new(&fenced), XI0_1, 15.0, Output::Every(0.01)),
+        DormandPrince::new(1e-10, 1e-12).run(
+            &ClosedLoop::new(&fenced),
+            XI0_1,
+            15.0,
+            Output::Every(0.01),
+        ),
+    ] {
+        let stopped = run.stopped.expect("the run crosses ξ1 = 2");
+        assert_eq!(
+            stopped.error,
+            controller_core::ControlError::GammaDbetaVanishes
+        );
+        assert!(
+            stopped.t > 0.5 && stopped.t < 15.0,
+            "stopped at {}",
+            stopped.t
+        );
+        let last = run.last().unwrap();
+        assert!(last.t <= stopped.t && last.xi[0] <= 2.0);
+        assert!(run
+            .samples
+            .iter()
+            .all(|s| s.control.u1.is_finite() && s.control.u2.is_finite()));
+    }
+}
+
+#[test]
+fn rk4_converges_at_fourth_order() {
+    let a = SystemA::new(TARGET, Gains::PAPER).unwrap();
+    let closed_loop = ClosedLoop::new(&a);
+    let reference =
+        DormandPrince::new(1e-13, 1e-15).run(&closed_loop, XI0_1, 2.0, Output::Every(0.5));
+    let error = |dt: f64| {
+        let run = Rk4 { dt }.run(&closed_loop, XI0_1, 2.0, Output::Every(0.5));
+        max_difference(&run, &reference)
+    };
+    let (coarse, fine) = (error(0.02), error(0.01));
+    let order = (coarse / fine).log2();
+    assert!(
+        (3.5..4.6).contains(&order),
+        "observed order {order} ({coarse:e} → {fine:e})"
+    );
+}
+
+#[test]
+fn the_output_grid_and_the_steps_are_both_recorded_on_request() {
+    let a = SystemA::new(TARGET, Gains::PAPER).unwrap();
+    let closed_loop = ClosedLoop::new(&a);
+    let steps = Rk4 { dt: 0.004 }.run(&closed_loop, XI0_1, 1.0, Output::Steps);
+    assert_eq!(steps.samples.len(), 251);
+    let grid = DormandPrince::new(1e-8, 1e-10).run(&closed_loop, XI0_1, 1.0, Output::Every(0.1));
+    let times: Vec<f64> = grid.samples.iter().map(|s| s.t).collect();
+    assert_eq!(
+        times,
+        (0..=10).map(|k| f64::from(k) / 10.0).collect::<Vec<_>>()
+    );
+    let adaptive = DormandPrince::new(1e-8, 1e-10).run(&closed_loop, XI0_1, 1.0, Output::Steps);
+    assert_eq!(adaptive.samples.len(), adaptive.steps + 1);
+}
