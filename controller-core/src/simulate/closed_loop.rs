@@ -3,6 +3,7 @@
 use crate::control::Control;
 use crate::error::ControlError;
 use crate::hybrid::{Hybrid, Mode};
+use crate::simulate::noise::MeasurementNoise;
 use crate::simulate::trajectory::Sample;
 use crate::system::PolarSystem;
 
@@ -24,7 +25,8 @@ pub enum Coordinates {
     Error,
 }
 
-/// A system, the law that closes it, and the coordinates it is integrated in.
+/// A system, the law that closes it, the coordinates it is integrated in, and the noise
+/// on what the controller measures.
 #[derive(Clone, Copy, Debug)]
 pub struct ClosedLoop<'a, S> {
     /// The system.
@@ -33,6 +35,16 @@ pub struct ClosedLoop<'a, S> {
     pub law: Law,
     /// The integrated coordinates.
     pub coordinates: Coordinates,
+    /// Noise added to the measured state, if any.
+    pub noise: Option<MeasurementNoise>,
+}
+
+/// What the controller holds through one step: its mode, and its measurement error
+/// (the measured state is the true state plus `offset`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Held {
+    pub(crate) mode: Option<Mode>,
+    pub(crate) offset: [f64; 3],
 }
 
 impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
@@ -42,6 +54,15 @@ impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
             system,
             law: Law::Original,
             coordinates: Coordinates::Original,
+            noise: None,
+        }
+    }
+
+    /// The same loop with white measurement noise of standard deviation `sigma`.
+    pub fn with_noise(self, sigma: f64, seed: u64) -> Self {
+        ClosedLoop {
+            noise: Some(MeasurementNoise { sigma, seed }),
+            ..self
         }
     }
 
@@ -86,19 +107,35 @@ impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
         }
     }
 
-    /// The mode for the next step after `mode`, from the state at its start.
-    pub fn next_mode(&self, state: &[f64; 3], mode: Option<Mode>) -> Option<Mode> {
+    /// The mode for the next step after `mode`, from the state measured at its start.
+    pub fn next_mode(&self, measured: &[f64; 3], mode: Option<Mode>) -> Option<Mode> {
         match (self.law, mode) {
             (Law::Hybrid(hybrid), Some(mode)) => {
-                Some(hybrid.next_mode(mode, rho_alpha(&self.xi_and_x(state).1)))
+                Some(hybrid.next_mode(mode, rho_alpha(&self.xi_and_x(measured).1)))
             }
             _ => mode,
         }
     }
 
-    /// The control at an integrated state in `mode`.
+    /// The control at an integrated state in `mode`, measured without noise.
     pub fn control(&self, state: &[f64; 3], mode: Option<Mode>) -> Result<Control, ControlError> {
-        let (xi, x) = self.xi_and_x(state);
+        self.control_held(
+            state,
+            Held {
+                mode,
+                offset: [0.0; 3],
+            },
+        )
+    }
+
+    /// The control at `state` as measured with the error `held.offset`, in `held.mode`.
+    pub(crate) fn control_held(
+        &self,
+        state: &[f64; 3],
+        held: Held,
+    ) -> Result<Control, ControlError> {
+        let (xi, x) = self.xi_and_x(&add(*state, held.offset));
+        let mode = held.mode;
         let polar = || match self.coordinates {
             Coordinates::Original => self.system.control(&xi),
             Coordinates::Error => self.system.control_from_error(&x),
@@ -109,9 +146,10 @@ impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
         }
     }
 
-    /// The state's rate of change ẋ = g1 u1 + g2 u2 (the same in both coordinates).
-    pub fn velocity(&self, state: &[f64; 3], mode: Option<Mode>) -> Result<[f64; 3], ControlError> {
-        let control = self.control(state, mode)?;
+    /// The state's rate of change ẋ = g1 u1 + g2 u2 (the same in both coordinates): the
+    /// vector fields at the true state, the control at the measured one.
+    pub(crate) fn velocity(&self, state: &[f64; 3], held: Held) -> Result<[f64; 3], ControlError> {
+        let control = self.control_held(state, held)?;
         Ok(self.velocity_under(state, control))
     }
 

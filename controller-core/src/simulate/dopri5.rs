@@ -2,7 +2,7 @@
 
 use crate::control::Control;
 use crate::error::ControlError;
-use crate::hybrid::Mode;
+use crate::simulate::closed_loop::Held;
 use crate::simulate::drive::{drive, Step};
 use crate::simulate::{ClosedLoop, Output, Trajectory};
 use crate::system::PolarSystem;
@@ -116,7 +116,7 @@ impl Stepper {
         closed_loop: &ClosedLoop<'_, S>,
         y: &[f64; 3],
         k1: [f64; 3],
-        mode: Option<Mode>,
+        held: Held,
         h: f64,
     ) -> Result<([f64; 3], f64), ControlError> {
         let mut k = [[0.0; 3]; 7];
@@ -124,7 +124,7 @@ impl Stepper {
         for i in 1..7 {
             let stage =
                 [0, 1, 2].map(|d| y[d] + h * (0..i).map(|j| A[i][j] * k[j][d]).sum::<f64>());
-            k[i] = closed_loop.velocity(&stage, mode)?;
+            k[i] = closed_loop.velocity(&stage, held)?;
         }
         let next = [0, 1, 2].map(|d| y[d] + h * (0..7).map(|j| B[j] * k[j][d]).sum::<f64>());
         let mut sum = 0.0;
@@ -143,7 +143,7 @@ impl Step for Stepper {
         closed_loop: &ClosedLoop<'_, S>,
         state: &[f64; 3],
         control: Control,
-        mode: Option<Mode>,
+        held: Held,
         h_max: f64,
         rejected: &mut usize,
     ) -> Result<([f64; 3], f64), ControlError> {
@@ -151,7 +151,7 @@ impl Step for Stepper {
         let smallest = 1e-14 * h_max.max(1.0);
         loop {
             let h = self.h.min(self.method.max_step).min(h_max);
-            match self.attempt(closed_loop, state, k1, mode, h) {
+            match self.attempt(closed_loop, state, k1, held, h) {
                 // below the smallest step the error is accepted whatever it is
                 Ok((next, error)) if error <= 1.0 || h <= smallest => {
                     let proposal = h * (0.9 * error.powf(-0.2)).clamp(0.2, 5.0);

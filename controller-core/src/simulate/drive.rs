@@ -3,21 +3,22 @@
 
 use crate::control::Control;
 use crate::error::ControlError;
-use crate::hybrid::Mode;
+use crate::simulate::closed_loop::Held;
+use crate::simulate::noise::NoiseSource;
 use crate::simulate::{ClosedLoop, Output, SimulationError, Trajectory};
 use crate::system::PolarSystem;
 
 /// One step of an integrator.
 pub(crate) trait Step {
     /// Advances `state` by at most `h_max`, where the control at `state` is `control` and
-    /// the mode is held; returns the new state and the step taken, and counts rejected
-    /// attempts in `rejected`.
+    /// the mode and measurement error are `held`; returns the new state and the step
+    /// taken, and counts rejected attempts in `rejected`.
     fn step<S: PolarSystem>(
         &mut self,
         closed_loop: &ClosedLoop<'_, S>,
         state: &[f64; 3],
         control: Control,
-        mode: Option<Mode>,
+        held: Held,
         h_max: f64,
         rejected: &mut usize,
     ) -> Result<([f64; 3], f64), ControlError>;
@@ -32,11 +33,15 @@ pub(crate) fn drive<S: PolarSystem>(
     stepper: &mut impl Step,
 ) -> Trajectory {
     let mut run = Trajectory::default();
+    let mut noise = closed_loop.noise.map(NoiseSource::new);
+    let mut draw = || noise.as_mut().map_or([0.0; 3], NoiseSource::draw);
     let mut state = closed_loop.state_of(xi0);
-    let mut mode = closed_loop.initial_mode(&state);
+    let mut offset = draw();
+    let mut mode = closed_loop.initial_mode(&add(state, offset));
     let (mut t, mut on_grid, mut grid_index) = (0.0, true, 0u64);
     loop {
-        let control = match closed_loop.control(&state, mode) {
+        let held = Held { mode, offset };
+        let control = match closed_loop.control_held(&state, held) {
             Ok(control) => control,
             Err(error) => return stop(run, t, error),
         };
@@ -52,7 +57,7 @@ pub(crate) fn drive<S: PolarSystem>(
             closed_loop,
             &state,
             control,
-            mode,
+            held,
             target - t,
             &mut run.rejected,
         ) {
@@ -64,7 +69,8 @@ pub(crate) fn drive<S: PolarSystem>(
             }
             Err(error) => return stop(run, t, error),
         }
-        mode = closed_loop.next_mode(&state, mode);
+        offset = draw();
+        mode = closed_loop.next_mode(&add(state, offset), mode);
     }
 }
 
@@ -96,6 +102,10 @@ fn grid_time(index: u64, interval: f64) -> f64 {
     } else {
         index as f64 * interval
     }
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
 /// `a + h b`.

@@ -47,6 +47,7 @@
 mod closed_loop;
 mod dopri5;
 mod drive;
+mod noise;
 mod rk4;
 mod trajectory;
 
@@ -54,6 +55,7 @@ use core::fmt;
 
 pub use closed_loop::{ClosedLoop, Coordinates, Law};
 pub use dopri5::DormandPrince;
+pub use noise::MeasurementNoise;
 pub use rk4::Rk4;
 pub use trajectory::{Sample, Trajectory};
 

@@ -2,7 +2,7 @@
 
 use crate::control::Control;
 use crate::error::ControlError;
-use crate::hybrid::Mode;
+use crate::simulate::closed_loop::Held;
 use crate::simulate::drive::{axpy, drive, Step};
 use crate::simulate::{ClosedLoop, Output, Trajectory};
 use crate::system::PolarSystem;
@@ -33,7 +33,7 @@ impl Step for Rk4 {
         closed_loop: &ClosedLoop<'_, S>,
         state: &[f64; 3],
         control: Control,
-        mode: Option<Mode>,
+        held: Held,
         h_max: f64,
         _rejected: &mut usize,
     ) -> Result<([f64; 3], f64), ControlError> {
@@ -43,7 +43,7 @@ impl Step for Rk4 {
         } else {
             self.dt
         };
-        let f = |s: &[f64; 3]| closed_loop.velocity(s, mode);
+        let f = |s: &[f64; 3]| closed_loop.velocity(s, held);
         let k1 = closed_loop.velocity_under(state, control);
         let k2 = f(&axpy(state, 0.5 * h, &k1))?;
         let k3 = f(&axpy(state, 0.5 * h, &k2))?;
