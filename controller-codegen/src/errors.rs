@@ -35,8 +35,18 @@ impl Errors {
         }
     }
 
-    /// Records the error of `result`, if any, and passes its value on.
-    pub(crate) fn take<T>(&mut self, result: syn::Result<T>) -> Option<T> {
-        result.map_err(|error| self.push(error)).ok()
+    /// Records the errors of `result`, if any, each message saying which key it is in
+    /// ("in `g2`: …"), and passes its value on.
+    pub(crate) fn take_in<T>(&mut self, key: &str, result: syn::Result<T>) -> Option<T> {
+        result
+            .map_err(|errors| {
+                for error in errors {
+                    self.push(syn::Error::new(
+                        error.span(),
+                        format!("in `{key}`: {error}"),
+                    ));
+                }
+            })
+            .ok()
     }
 }

@@ -52,19 +52,19 @@ pub(crate) fn lower(spec: &Spec<'_>) -> syn::Result<System> {
     let state_scope = Scope::variables(&mut arena, &names.each_ref().map(String::as_str));
     let state = names.each_ref().map(|name| arena.var(name));
     let target = names.each_ref().map(|name| arena.var(&format!("{name}_d")));
-    let mut parse = |expr: &Expr, scope: &Scope, errors: &mut Errors| {
-        errors.take(parse_expr(&mut arena, scope, expr))
-    };
-    let g1 = spec.g1.map(|e| parse(e, &state_scope, &mut errors));
-    let g2 = spec.g2.map(|e| parse(e, &state_scope, &mut errors));
     let angle_names = [spec.gamma.alpha.to_string(), spec.gamma.beta.to_string()];
     let angle_scope = Scope::variables(&mut arena, &[&angle_names[0], &angle_names[1]]);
-    let gamma = errors.take(parse_expr(&mut arena, &angle_scope, spec.gamma.body));
+    let mut parse = |key: &str, expr: &Expr, scope: &Scope, errors: &mut Errors| {
+        errors.take_in(key, parse_expr(&mut arena, scope, expr))
+    };
+    let g1 = spec.g1.map(|e| parse("g1", e, &state_scope, &mut errors));
+    let g2 = spec.g2.map(|e| parse("g2", e, &state_scope, &mut errors));
+    let gamma = parse("gamma", spec.gamma.body, &angle_scope, &mut errors);
     let omega = omega(&mut arena, spec, &mut errors);
     let check = spec.check.as_ref().map(|check| {
         let target = check
             .target
-            .map(|e| constant(&mut arena, e, "`check` target", &mut errors));
+            .map(|e| constant(&mut arena, e, "check", &mut errors));
         let region = check
             .region
             .map(|(lo, hi)| range(&mut arena, lo, hi, &mut errors));
@@ -161,17 +161,17 @@ fn check_fields(spec: &Spec<'_>, system: &System, g1_rest: [ExprId; 2], errors: 
             "`g11` is identically zero, but assumption A3 requires |g11| > 0",
         );
     }
-    // A3: ‖g*2‖ > 0, e.g. `g2: [1, 0, 0]` fails
+    // A3: ‖g*2‖ > 0, e.g. `g2: [1, 0, 0]` fails (and then A4 cannot be asked)
+    let [_, g22, g23] = spec.g2;
     if system.g2[1..]
         .iter()
         .all(|&g| arena.as_constant(g) == Some(0.0))
     {
-        errors.at(
-            spec.g2[1],
-            "`g22` and `g23` are identically zero, but assumption A3 requires ‖g*2‖ > 0",
-        );
+        let message = "`g22` and `g23` are identically zero, but assumption A3 requires ‖g*2‖ > 0";
+        errors.at(quote::quote!(#g22, #g23), message);
+    } else {
+        check_a4(spec, system, errors);
     }
-    check_a4(spec, system, errors);
     check_gamma_depends(spec, system, errors);
 }
 
@@ -186,7 +186,8 @@ fn check_a4(spec: &Spec<'_>, system: &System, errors: &mut Errors) {
             "neither `g22` nor `g23` depends on `{}`, but assumption A4 requires ∂g*2/∂x1 ≠ 0",
             spec.state[0]
         );
-        errors.at(spec.g2[2], message);
+        let [_, g22, g23] = spec.g2;
+        errors.at(quote::quote!(#g22, #g23), message);
     }
 }
 
@@ -210,15 +211,15 @@ fn check_gamma_depends(spec: &Spec<'_>, system: &System, errors: &mut Errors) {
 /// `omega: (lo, hi)`: constants with −π ≤ lo < hi ≤ π.
 fn omega(arena: &mut Arena, spec: &Spec<'_>, errors: &mut Errors) -> Option<(f64, f64)> {
     let [lo_expr, hi_expr] = spec.omega.0;
-    let lo = constant(arena, lo_expr, "`omega` bound", errors);
-    let hi = constant(arena, hi_expr, "`omega` bound", errors);
+    let lo = constant(arena, lo_expr, "omega", errors);
+    let hi = constant(arena, hi_expr, "omega", errors);
     let (lo, hi) = (lo?, hi?);
     let mut valid = true;
     for (value, written) in [(lo, lo_expr), (hi, hi_expr)] {
         if !(-PI..=PI).contains(&value) {
             errors.at(
                 written,
-                format_args!("`omega` must lie inside (−π, π], but this bound is {value}"),
+                format_args!("the bounds of `omega` must lie in [−π, π], but this one is {value}"),
             );
             valid = false;
         }
@@ -226,20 +227,22 @@ fn omega(arena: &mut Arena, spec: &Spec<'_>, errors: &mut Errors) -> Option<(f64
     if lo >= hi {
         errors.at(
             spec.omega.1,
-            format_args!("`omega` must be an interval (lo, hi) with lo < hi, found ({lo}, {hi})"),
+            format_args!(
+                "`omega` must be an interval (lo, hi) with lo < hi, found ({lo:.6}, {hi:.6})"
+            ),
         );
         valid = false;
     }
     valid.then_some((lo, hi))
 }
 
-/// The value of a constant expression (no names but the `std::f64::consts`).
-fn constant(arena: &mut Arena, expr: &Expr, what: &str, errors: &mut Errors) -> Option<f64> {
-    let id = errors.take(parse_expr(arena, &Scope::new(), expr))?;
+/// The value of a constant expression of `key` (no names but the `std::f64::consts`).
+fn constant(arena: &mut Arena, expr: &Expr, key: &str, errors: &mut Errors) -> Option<f64> {
+    let id = errors.take_in(key, parse_expr(arena, &Scope::new(), expr))?;
     match arena.as_constant(id) {
         Some(value) if value.is_finite() => Some(value),
         _ => {
-            errors.at(expr, format_args!("{what} must be a finite number"));
+            errors.at(expr, format_args!("`{key}` needs a finite constant here"));
             None
         }
     }
@@ -247,8 +250,8 @@ fn constant(arena: &mut Arena, expr: &Expr, what: &str, errors: &mut Errors) -> 
 
 /// A region range `lo..hi` with constants lo < hi.
 fn range(arena: &mut Arena, lo: &Expr, hi: &Expr, errors: &mut Errors) -> Option<(f64, f64)> {
-    let a = constant(arena, lo, "a `region` bound", errors);
-    let b = constant(arena, hi, "a `region` bound", errors);
+    let a = constant(arena, lo, "check", errors);
+    let b = constant(arena, hi, "check", errors);
     let (a, b) = (a?, b?);
     if a >= b {
         let both = quote::quote!(#lo .. #hi);

@@ -85,7 +85,7 @@ fn g11_identically_zero_violates_a3() {
 #[test]
 fn g2_independent_of_the_first_state_violates_a4() {
     let source = with("[0, 1, xi1]", "[0, 1, xi2]");
-    assert_error(&source, "assumption A4 requires ∂g*2/∂x1 ≠ 0", 5, "xi2");
+    assert_error(&source, "assumption A4 requires ∂g*2/∂x1 ≠ 0", 5, "1, xi2");
 }
 
 #[test]
@@ -108,7 +108,12 @@ fn omega_not_increasing() {
 #[test]
 fn omega_outside_the_circle() {
     let source = with("(-PI / 2, PI / 2)", "(-PI / 2, 4)");
-    assert_error(&source, "`omega` must lie inside (−π, π]", 7, "4)");
+    assert_error(
+        &source,
+        "the bounds of `omega` must lie in [−π, π]",
+        7,
+        "4)",
+    );
 }
 
 #[test]

@@ -87,10 +87,11 @@ impl Hybrid {
                 if g11 == 0.0 || !g11.is_finite() {
                     return Err(ControlError::InputGainVanishes { h1_g11: g11 });
                 }
-                Ok(Control {
-                    u1: -(system.gains().k1 / g11) * x[0],
-                    u2: 0.0,
-                })
+                let u1 = -(system.gains().k1 / g11) * x[0];
+                if !u1.is_finite() {
+                    return Err(ControlError::NonFiniteControl { u1, u2: 0.0 });
+                }
+                Ok(Control { u1, u2: 0.0 })
             }
         }
     }
