@@ -19,6 +19,7 @@
 
 pub mod experiments;
 pub mod summary;
+pub mod sweep;
 
 use controller_macros::polar_controller;
 

@@ -17,6 +17,7 @@
 //! # Ok::<(), systems::plot::PlotError>(())
 //! ```
 
+mod heatmap;
 mod panels;
 mod paths;
 mod scale;
@@ -29,6 +30,7 @@ use std::path::Path;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+pub use heatmap::heatmap;
 pub use panels::four_panel;
 pub use paths::paths;
 

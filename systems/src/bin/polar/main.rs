@@ -1,9 +1,11 @@
-//! `polar`: reproduce the paper's experiments, simulate one run, analyse gains.
+//! `polar`: reproduce the paper's experiments, simulate one run, analyse gains, sweep a
+//! region of attraction.
 
 mod analyze;
 mod args;
 mod reproduce;
 mod simulate;
+mod sweep;
 
 use std::process::ExitCode;
 
@@ -26,6 +28,15 @@ enum Command {
     Simulate(Box<simulate::Args>),
     /// The linearisation of the gains (H, eigenvalues, ω0, ζ), or gains for ω0 and ζ.
     Analyze(analyze::Args),
+    /// The region of attraction: both systems under both laws from a grid of initial
+    /// states; heat maps and sweep.json.
+    ///
+    /// Each start is sorted as converged (by its time to converge), not converged within
+    /// the horizon, stopped by a control error, or infeasible (the controller is not
+    /// defined at t = 0). The original law converges when ‖x‖ < 1e-6; the hybrid law
+    /// holds ‖x*‖ ≤ ε instead of driving it to 0, so it converges when x1 → 0 (|x1| <
+    /// 1e-6) with ‖x*‖ ≤ ε in its local mode.
+    Sweep(sweep::Args),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +44,7 @@ fn main() -> ExitCode {
         Command::Reproduce(args) => reproduce::run(&args),
         Command::Simulate(args) => simulate::run(&args),
         Command::Analyze(args) => analyze::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

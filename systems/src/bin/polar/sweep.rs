@@ -1,0 +1,214 @@
+//! `polar sweep`: the region of attraction of both systems under both laws, over a grid
+//! of initial states, with heat maps and `sweep.json`.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use controller_core::hybrid::Hybrid;
+use controller_core::simulate::{Coordinates, Law};
+use systems::experiments::SystemKind;
+use systems::plot;
+use systems::sweep::{
+    law_name, sweep, time_span, Category, Grid, Plane, Settings, SettingsJson, Sweep, SweepJson,
+};
+
+use crate::args::Vector3;
+
+/// Which plane of initial states.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum PlaneName {
+    /// ξ1(0) across, α(0) up, at ρα(0) = 1.
+    #[value(name = "xi1-alpha")]
+    Xi1Alpha,
+    /// ξ2(0) across, ξ3(0) up, at ξ1(0) = 1.
+    #[value(name = "xi2-xi3")]
+    Xi2Xi3,
+}
+
+/// The grid, the horizon and where to write.
+#[derive(clap::Args)]
+pub(crate) struct Args {
+    /// The plane of initial states.
+    #[arg(long, value_enum, default_value = "xi1-alpha")]
+    plane: PlaneName,
+    /// N: simulate an N × N grid of initial states.
+    #[arg(long, default_value_t = 100)]
+    resolution: usize,
+    /// The horizon, s.
+    #[arg(long, default_value_t = Settings::PAPER.horizon)]
+    horizon: f64,
+    /// The target ξd.
+    #[arg(long, default_value = "3,2,4", allow_hyphen_values = true)]
+    target: Vector3,
+    /// Half the width of the plane's ξ axes, around ξd.
+    #[arg(long, default_value_t = 4.0)]
+    span: f64,
+    /// The goal: ‖x‖ below this (the hybrid law: |x1| below this, ‖x*‖ ≤ ε).
+    #[arg(long, default_value_t = Settings::PAPER.threshold)]
+    threshold: f64,
+    /// Integrate, and compute the law from, `original` coordinates ξ (as the paper's
+    /// runs, where rounding near the target destabilises the original law) or the
+    /// `error` x = ξ − ξd.
+    #[arg(long, default_value = "original", value_parser = ["original", "error"])]
+    coordinates: String,
+    /// The hybrid law's dead zone ε (a bare switch).
+    #[arg(long, default_value_t = 1e-3)]
+    eps: f64,
+    /// Output directory for the heat maps, the per-cell CSVs and sweep.json.
+    #[arg(long, default_value = "sweep")]
+    out: PathBuf,
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), String> {
+    let (grid, settings, hybrid) = configuration(args)?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let started = Instant::now();
+    let mut sweeps = Vec::new();
+    for system in [SystemKind::A, SystemKind::B] {
+        for law in [Law::Original, Law::Hybrid(hybrid)] {
+            sweeps.push(run_one(system, law, &grid, &settings)?);
+        }
+    }
+    let wall_time = started.elapsed().as_secs_f64();
+    write_outputs(&args.out, &sweeps, &settings, wall_time)?;
+    println!("{}", table(&sweeps, wall_time));
+    eprintln!(
+        "{} runs in {wall_time:.1} s on {} threads; heat maps, CSVs and sweep.json in {}",
+        sweeps.len() * grid.cell_count(),
+        rayon::current_num_threads(),
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// The grid, the settings and the hybrid switch the flags describe.
+fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), String> {
+    let positive = |name: &str, value: f64| {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(format!("--{name} must be positive, got {value}"))
+        }
+    };
+    if args.resolution == 0 {
+        return Err("--resolution must be at least 1".to_owned());
+    }
+    let half_width = positive("span", args.span)?;
+    let plane = match args.plane {
+        PlaneName::Xi1Alpha => Plane::Xi1Alpha {
+            half_width,
+            rho_alpha: 1.0,
+        },
+        PlaneName::Xi2Xi3 => Plane::Xi2Xi3 {
+            xi1: 1.0,
+            half_width,
+        },
+    };
+    let settings = Settings {
+        horizon: positive("horizon", args.horizon)?,
+        threshold: positive("threshold", args.threshold)?,
+        coordinates: if args.coordinates == "error" {
+            Coordinates::Error
+        } else {
+            Coordinates::Original
+        },
+        ..Settings::PAPER
+    };
+    let hybrid = Hybrid::switch(positive("eps", args.eps)?).map_err(|e| e.to_string())?;
+    let grid = Grid::new(plane, args.resolution, args.target.0);
+    Ok((grid, settings, hybrid))
+}
+
+/// One sweep, with its progress on stderr every tenth of the grid.
+fn run_one(
+    system: SystemKind,
+    law: Law,
+    grid: &Grid,
+    settings: &Settings,
+) -> Result<Sweep, String> {
+    let name = format!("System {system:?}, {} law", law_name(law));
+    let total = grid.cell_count();
+    let step = total.div_ceil(10);
+    let done = AtomicUsize::new(0);
+    eprintln!("{name}: {total} runs");
+    let progress = || {
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+        if n % step == 0 || n == total {
+            eprintln!(
+                "  {name}: {n}/{total} ({:.0} %)",
+                100.0 * n as f64 / total as f64
+            );
+        }
+    };
+    let result = sweep(system, law, grid, settings, progress).map_err(|e| e.to_string())?;
+    eprintln!("  {name}: done in {:.1} s", result.wall_time);
+    Ok(result)
+}
+
+/// The file stem of a sweep: `A_original`.
+fn stem(sweep: &Sweep) -> String {
+    format!("{:?}_{}", sweep.system, law_name(sweep.law))
+}
+
+fn write_outputs(
+    out: &Path,
+    sweeps: &[Sweep],
+    settings: &Settings,
+    wall_time: f64,
+) -> Result<(), String> {
+    let write = |name: &str, contents: &str| {
+        std::fs::write(out.join(name), contents).map_err(|e| format!("cannot write {name}: {e}"))
+    };
+    let times = time_span(sweeps);
+    for sweep in sweeps {
+        let stem = stem(sweep);
+        plot::heatmap(&out.join(format!("{stem}.svg")), sweep, times.clone())
+            .map_err(|e| e.to_string())?;
+        write(&format!("{stem}.csv"), &sweep.csv())?;
+    }
+    let json = SweepJson {
+        settings: SettingsJson::of(settings),
+        threads: rayon::current_num_threads(),
+        wall_time_s: wall_time,
+        sweeps: sweeps.iter().map(Sweep::report).collect(),
+    };
+    let text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
+    write("sweep.json", &text)
+}
+
+/// The table on stdout: one row per (system, law).
+fn table(sweeps: &[Sweep], wall_time: f64) -> String {
+    let mut text = String::from(
+        "| system | law | converged | not converged | stopped | infeasible | of all | of feasible | median t | wall |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for sweep in sweeps {
+        let report = sweep.report();
+        let count = |c: Category| *report.counts.get(c);
+        let percent =
+            |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{:.1} %", 100.0 * v));
+        text += &format!(
+            "| {:?} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1} s |\n",
+            sweep.system,
+            report.law,
+            count(Category::Converged),
+            count(Category::NotConverged),
+            count(Category::Stopped),
+            count(Category::Infeasible),
+            percent(Some(report.converged_of_all)),
+            percent(report.converged_of_feasible),
+            report
+                .time_to_converge
+                .map_or("—".to_owned(), |t| format!("{:.1} s", t.median)),
+            report.wall_time_s,
+        );
+    }
+    let mut laws = Vec::new();
+    for sweep in sweeps.iter().filter(|s| s.system == SystemKind::A) {
+        laws.push(format!("{} law: {}", law_name(sweep.law), sweep.goal()));
+    }
+    text += &format!("\nconverged means, for the {}", laws.join("; for the "));
+    text + &format!("\nwall time {wall_time:.1} s")
+}

@@ -1,0 +1,162 @@
+//! `polar sweep` and the library behind it, on grids small enough for a debug build.
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use std::process::Command;
+
+use controller_core::angle::Branch;
+use controller_core::hybrid::Hybrid;
+use controller_core::simulate::Law;
+use systems::experiments::{SystemKind, TARGET};
+use systems::sweep::{omega, sweep, Category, Grid, Outcome, Plane, Settings, Sweep};
+
+/// The paper's settings over a 20 s horizon: long enough for the paper's region.
+fn quick() -> Settings {
+    Settings {
+        horizon: 20.0,
+        ..Settings::PAPER
+    }
+}
+
+fn hybrid() -> Law {
+    Law::Hybrid(Hybrid::switch(1e-3).unwrap())
+}
+
+fn run(system: SystemKind, law: Law, plane: Plane, n: usize) -> Sweep {
+    sweep(system, law, &Grid::new(plane, n, TARGET), &quick(), || {}).unwrap()
+}
+
+/// A fresh directory for one test's files.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("polar-sweep-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn the_categories_add_up_to_the_grid() {
+    for system in [SystemKind::A, SystemKind::B] {
+        let result = run(system, Law::Original, Plane::XI1_ALPHA, 8);
+        let counts = result.counts();
+        let sum: usize = Category::ALL.iter().map(|&c| *counts.get(c)).sum();
+        assert_eq!(sum, 64, "{system:?}");
+        let report = result.report();
+        assert_eq!(report.converged_of_all, counts.converged as f64 / 64.0);
+    }
+}
+
+#[test]
+fn the_papers_region_converges_under_both_laws() {
+    // α(0) ∈ Ω near π/4 and ξ1(0) near the paper's 1, as in Sim A1 and B1
+    for system in [SystemKind::A, SystemKind::B] {
+        for law in [Law::Original, hybrid()] {
+            let result = run(system, law, Plane::XI1_ALPHA, 8);
+            let near_paper = result.cells.iter().filter(|c| {
+                (c.alpha0 - PI / 4.0).abs() < PI / 4.0 && (0.0..2.0).contains(&c.xi0[0])
+            });
+            let mut count = 0;
+            for cell in near_paper {
+                count += 1;
+                assert!(
+                    matches!(cell.outcome, Outcome::Converged { .. }),
+                    "{system:?} from {:?}: {:?}",
+                    cell.xi0,
+                    cell.outcome
+                );
+            }
+            assert_eq!(count, 4, "two α and two ξ1 cells");
+        }
+    }
+}
+
+#[test]
+fn system_b_is_infeasible_outside_omega_and_its_opposite() {
+    let result = run(SystemKind::B, Law::Original, Plane::XI1_ALPHA, 8);
+    let omega = omega(SystemKind::B);
+    for cell in &result.cells {
+        let neither = omega.branch(cell.alpha0).is_none();
+        let wrong_sign = cell.xi0[0] <= 0.0;
+        let infeasible = cell.outcome.category() == Category::Infeasible;
+        assert_eq!(infeasible, neither || wrong_sign, "{:?}", cell.xi0);
+    }
+    let report = result.report();
+    assert_eq!(report.infeasible_by_reason["alpha_outside_domain"], 4 * 7);
+    assert_eq!(report.infeasible_by_reason["sign_condition"], 8);
+}
+
+#[test]
+fn the_xi2_xi3_plane_reaches_the_papers_both_branches() {
+    let result = run(SystemKind::A, Law::Original, Plane::XI2_XI3, 4);
+    let omega = omega(SystemKind::A);
+    let branches: Vec<_> = result
+        .cells
+        .iter()
+        .map(|c| omega.branch(c.alpha0))
+        .collect();
+    assert!(branches.contains(&Some(Branch::Omega)));
+    assert!(branches.contains(&Some(Branch::Opposite)));
+    assert!(result.cells.iter().all(|c| c.xi0[0] == 1.0));
+}
+
+#[test]
+fn the_heat_map_and_the_report_are_written() {
+    let dir = scratch("library");
+    let result = run(SystemKind::B, hybrid(), Plane::XI1_ALPHA, 8);
+    let svg = dir.join("B_hybrid.svg");
+    systems::plot::heatmap(&svg, &result, 5.0..20.0).unwrap();
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg"));
+    for label in [
+        "ξ1(0)",
+        "α(0) [rad]",
+        "not converged",
+        "infeasible at t = 0",
+        "π/2",
+    ] {
+        assert!(text.contains(label), "{label}");
+    }
+    let json = serde_json::to_value(result.report()).unwrap();
+    assert_eq!(json["law"], "hybrid");
+    assert_eq!(json["grid"]["resolution"], 8);
+    assert!(json["goal"].as_str().unwrap().contains("‖x*‖ ≤ ε"));
+    assert_eq!(
+        json["failures"]["alpha0_to_boundary"]
+            .as_array()
+            .unwrap()
+            .len(),
+        5
+    );
+}
+
+#[test]
+fn polar_sweep_runs_end_to_end() {
+    let dir = scratch("cli");
+    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args(["sweep", "--resolution", "6", "--out"])
+        .arg(&dir)
+        .output()
+        .expect("polar runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(stdout.contains("| B | hybrid |"), "{stdout}");
+    assert!(stderr.contains("System A, original law: 36/36"), "{stderr}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("sweep.json")).unwrap()).unwrap();
+    let sweeps = json["sweeps"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 4);
+    for report in sweeps {
+        let counts = report["counts"].as_object().unwrap();
+        let sum: u64 = counts.values().map(|v| v.as_u64().unwrap()).sum();
+        assert_eq!(sum, 36);
+        let stem = format!(
+            "{}_{}",
+            report["system"].as_str().unwrap(),
+            report["law"].as_str().unwrap()
+        );
+        assert!(dir.join(format!("{stem}.svg")).exists(), "{stem}");
+        assert!(dir.join(format!("{stem}.csv")).exists(), "{stem}");
+    }
+    assert!(json["wall_time_s"].as_f64().unwrap() > 0.0);
+}
