@@ -236,7 +236,12 @@ fn control_law(system: &mut System, law: &Parts) -> ControlLaw {
     let h1_g11 = a.mul(law.h1, system.g11);
     let numerator = a.add(steering, compensation);
     let u1 = a.div(numerator, h1_g11);
+    // β0 as the expression in ξd it is, so that its trigonometry becomes algebra too
     let in_state = [
+        (
+            a.as_var(law.beta0).expect("a variable"),
+            law.beta0_at_target,
+        ),
         (beta_s, law.beta),
         (a.as_var(alpha).expect("a variable"), law.alpha),
         (a.as_var(rho_alpha).expect("a variable"), law.rho_alpha),

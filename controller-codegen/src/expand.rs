@@ -27,6 +27,8 @@ pub(crate) fn items(
     let control_from_error = control(law, Measured::Error);
     let accessors = accessors(law);
     let (lo, hi) = law.system.omega;
+    let (lo_cos, lo_sin, hi_cos, hi_sin) = (lo.cos(), lo.sin(), hi.cos(), hi.sin());
+    let wide = hi - lo > std::f64::consts::PI;
     let tests = law
         .system
         .check
@@ -49,6 +51,14 @@ pub(crate) fn items(
             /// The design interval Ω of β, as declared.
             pub const OMEGA: ::controller_core::angle::Omega =
                 ::controller_core::angle::Omega::new(#lo, #hi);
+
+            /// Ω by the directions of its ends, computed when the macro ran.
+            const OMEGA_DIRECTIONS: ::controller_core::angle::Directions =
+                ::controller_core::angle::Directions {
+                    lo: [#lo_cos, #lo_sin],
+                    hi: [#hi_cos, #hi_sin],
+                    wide: #wide,
+                };
 
             #constructor
             #control_from_state
@@ -235,12 +245,18 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
     let arena = &law.system.arena;
     let math = MathPath::default();
     let mut emitter = Emitter::new(arena, &math);
+    // the angles themselves are needed only to report an infeasible state: Ω and Ω′ are
+    // tested on the vectors x* and g*2, without an atan2
+    let [_, x2, x3] = parts.error;
+    let [_, g22, g23] = law.system.g2;
     let stage1 = [
         parts.rho_alpha,
-        parts.alpha,
         parts.rho_beta,
-        parts.beta,
         parts.cos_beta_alpha,
+        x2,
+        x3,
+        g22,
+        g23,
     ];
     let control = &law.control;
     let stage2 = [
@@ -252,8 +268,17 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
     let all: Vec<ExprId> = stage1.iter().chain(&stage2).copied().collect();
     let lets = control_inputs(law, measured, &xi).bind(arena, &mut emitter, &all);
     let polar = emitter.emit(&stage1);
-    let names = ["rho_alpha", "alpha", "rho_beta", "beta", "cos_beta_alpha"].map(local);
-    let [rho_alpha, alpha, _, beta, cos_beta_alpha] = &names;
+    let names = [
+        "rho_alpha",
+        "rho_beta",
+        "cos_beta_alpha",
+        "x2",
+        "x3",
+        "g22",
+        "g23",
+    ]
+    .map(local);
+    let [rho_alpha, _, cos_beta_alpha, x2, x3, g22, g23] = &names;
     for (id, name) in stage1.iter().zip(&names) {
         emitter.define(*id, quote!(#name));
     }
@@ -297,11 +322,13 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
             if !(#rho_alpha > 0.0) {
                 return Err(#error::RhoAlphaZero);
             }
-            if !Self::OMEGA.contains(#beta) {
-                return Err(#error::BetaOutsideOmega { beta: #beta, omega: Self::OMEGA });
+            if !Self::OMEGA_DIRECTIONS.contains([#g22, #g23]) {
+                let beta = ::controller_core::math::atan2(#g23, #g22);
+                return Err(#error::BetaOutsideOmega { beta, omega: Self::OMEGA });
             }
-            if Self::OMEGA.branch(#alpha).is_none() {
-                return Err(#error::AlphaOutsideDomain { alpha: #alpha, omega: Self::OMEGA });
+            if Self::OMEGA_DIRECTIONS.branch([#x2, #x3]).is_none() {
+                let alpha = ::controller_core::math::atan2(#x3, #x2);
+                return Err(#error::AlphaOutsideDomain { alpha, omega: Self::OMEGA });
             }
             let #cos_m: f64 = ::controller_core::math::powi(#cos_beta_alpha, self.gains.m as i32);
             #(#law_bindings)*

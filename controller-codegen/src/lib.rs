@@ -13,6 +13,7 @@ mod derive;
 mod docs;
 mod errors;
 mod expand;
+pub mod interpret;
 mod lower;
 mod spec;
 

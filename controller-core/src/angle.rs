@@ -101,6 +101,69 @@ impl fmt::Display for Omega {
     }
 }
 
+/// Ω given by the unit vectors of its ends, to place a vector's angle in Ω or Ω′
+/// without computing the angle (a few multiplications instead of an `atan2`).
+///
+/// # Example
+///
+/// ```
+/// use controller_core::angle::{Branch, Directions, Omega};
+/// use core::f64::consts::FRAC_PI_2;
+///
+/// let directions = Directions::of(&Omega::new(0.0, FRAC_PI_2));
+/// assert_eq!(directions.branch([1.0, 1.0]), Some(Branch::Omega));
+/// assert_eq!(directions.branch([-1.0, -2.0]), Some(Branch::Opposite));
+/// assert_eq!(directions.branch([1.0, -1.0]), None);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Directions {
+    /// (cos lo, sin lo).
+    pub lo: [f64; 2],
+    /// (cos hi, sin hi).
+    pub hi: [f64; 2],
+    /// Whether Ω is wider than π.
+    pub wide: bool,
+}
+
+impl Directions {
+    /// The directions of the ends of `omega`.
+    pub fn of(omega: &Omega) -> Self {
+        Directions {
+            lo: [math::cos(omega.lo), math::sin(omega.lo)],
+            hi: [math::cos(omega.hi), math::sin(omega.hi)],
+            wide: omega.hi - omega.lo > PI,
+        }
+    }
+
+    /// arg v ∈ Ω, for v ≠ 0: v lies strictly between the ends, counter-clockwise from lo.
+    pub fn contains(&self, v: [f64; 2]) -> bool {
+        let after_lo = cross(self.lo, v);
+        let before_hi = cross(v, self.hi);
+        if self.wide {
+            // outside the closed complement [hi, lo], an arc narrower than π
+            after_lo > 0.0 || before_hi > 0.0
+        } else {
+            after_lo > 0.0 && before_hi > 0.0
+        }
+    }
+
+    /// Which of Ω, Ω′ holds arg v (`None` for neither, or for v = 0).
+    pub fn branch(&self, v: [f64; 2]) -> Option<Branch> {
+        if self.contains(v) {
+            Some(Branch::Omega)
+        } else if self.contains([-v[0], -v[1]]) {
+            Some(Branch::Opposite)
+        } else {
+            None
+        }
+    }
+}
+
+/// `a × b = a1 b2 − a2 b1`.
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -132,6 +195,37 @@ mod tests {
         assert_eq!(omega.branch(-2.0), Some(Branch::Opposite));
         assert_eq!(omega.branch(PI), Some(Branch::Opposite));
         assert_eq!(omega.branch(FRAC_PI_2), None);
+    }
+
+    #[test]
+    fn directions_agree_with_angles() {
+        let intervals = [
+            (-FRAC_PI_2, FRAC_PI_2),
+            (0.0, FRAC_PI_2),
+            (-3.0, 2.5),
+            (-PI, PI),
+            (0.3, 0.4),
+            (-1.0, 2.5),
+        ];
+        for (lo, hi) in intervals {
+            let omega = Omega::new(lo, hi);
+            let directions = Directions::of(&omega);
+            for k in 0..3600 {
+                let phi = -PI + (f64::from(k) + 0.5) * TAU / 3600.0;
+                let near_an_end = [lo, hi, oplus(lo, PI), oplus(hi, PI)]
+                    .iter()
+                    .any(|e| ominus(phi, *e).abs() < 1e-9);
+                if !near_an_end {
+                    let v = [3.0 * phi.cos(), 3.0 * phi.sin()];
+                    assert_eq!(
+                        directions.branch(v),
+                        omega.branch(phi),
+                        "φ = {phi} in ({lo}, {hi})"
+                    );
+                }
+            }
+            assert_eq!(directions.branch([0.0, 0.0]), None);
+        }
     }
 
     #[test]

@@ -15,6 +15,7 @@ pub(crate) fn power(arena: &mut Arena, base: ExprId, n: i32) -> Option<ExprId> {
 /// Simplifies `f(a)`, if an identity applies.
 pub(crate) fn call(arena: &mut Arena, f: Func, a: ExprId) -> Option<ExprId> {
     inverse_pair(arena, f, a)
+        .or_else(|| trig_of_an_algebraic_angle(arena, f, a))
         .or_else(|| sqrt_of_square(arena, f, a))
         .or_else(|| idempotent(arena, f, a))
         .or_else(|| even_function_of_negation(arena, f, a))
@@ -63,6 +64,85 @@ fn inverse_pair(arena: &mut Arena, f: Func, a: ExprId) -> Option<ExprId> {
             | (Func::Sinh, Func::Asinh)
     );
     inverts.then_some(x)
+}
+
+/// `sin`, `cos`, `tan`, `cot`, `sec`, `csc` of an angle whose sine and cosine are
+/// algebraic: `atan2(y, x)` (sine y/r, cosine x/r with r = √(x² + y²)), or a sum of
+/// integer multiples of such angles and constants. E.g. `tan(atan2(y, x)) = y/x` and
+/// `sin(atan2(b, a) − atan2(d, c)) = (b c − a d) / (√(a² + b²) √(c² + d²))`.
+fn trig_of_an_algebraic_angle(arena: &mut Arena, f: Func, a: ExprId) -> Option<ExprId> {
+    if !matches!(
+        f,
+        Func::Sin | Func::Cos | Func::Tan | Func::Cot | Func::Sec | Func::Csc
+    ) {
+        return None;
+    }
+    let (sin, cos) = sin_cos(arena, a)?;
+    Some(match f {
+        Func::Sin => sin,
+        Func::Cos => cos,
+        Func::Tan => arena.div(sin, cos),
+        Func::Cot => arena.div(cos, sin),
+        Func::Sec => arena.pow(cos, -1),
+        _ => arena.pow(sin, -1),
+    })
+}
+
+/// The largest multiple of an angle expanded by [`sin_cos`].
+const MAX_MULTIPLE: f64 = 4.0;
+
+/// `(sin a, cos a)` as algebraic expressions, if `a` is built from `atan2` angles (at
+/// least one), constants, integer multiples and sums.
+fn sin_cos(arena: &mut Arena, a: ExprId) -> Option<(ExprId, ExprId)> {
+    match arena.node(a).clone() {
+        Node::Call2(Func2::Atan2, [y, x]) => {
+            let r = arena.hypot(x, y);
+            Some((arena.div(y, r), arena.div(x, r)))
+        }
+        Node::Mul(factors) => {
+            let [n, angle] = *factors else { return None };
+            let n = arena.as_constant(n)?;
+            if n.fract() != 0.0 || n.abs() > MAX_MULTIPLE {
+                return None;
+            }
+            let (sin, cos) = sin_cos(arena, angle)?;
+            Some(multiple(arena, n as i32, sin, cos))
+        }
+        Node::Add(terms) => {
+            let mut parts = Vec::with_capacity(terms.len());
+            for &term in terms.iter() {
+                parts.push(match arena.as_constant(term) {
+                    Some(c) => (arena.constant(c.sin()), arena.constant(c.cos())),
+                    None => sin_cos(arena, term)?,
+                });
+            }
+            parts.into_iter().reduce(|p, q| angle_sum(arena, p, q))
+        }
+        _ => None,
+    }
+}
+
+/// `(sin nθ, cos nθ)` from `(sin θ, cos θ)`, by repeated angle sums.
+fn multiple(arena: &mut Arena, n: i32, sin: ExprId, cos: ExprId) -> (ExprId, ExprId) {
+    let base = if n < 0 {
+        (arena.neg(sin), cos)
+    } else {
+        (sin, cos)
+    };
+    (1..n.abs()).fold(base, |acc, _| angle_sum(arena, acc, base))
+}
+
+/// `sin(p + q) = sin p cos q + cos p sin q`, `cos(p + q) = cos p cos q − sin p sin q`.
+fn angle_sum(
+    arena: &mut Arena,
+    (sp, cp): (ExprId, ExprId),
+    (sq, cq): (ExprId, ExprId),
+) -> (ExprId, ExprId) {
+    let (a, b) = (arena.mul(sp, cq), arena.mul(cp, sq));
+    let sin = arena.add(a, b);
+    let (c, d) = (arena.mul(cp, cq), arena.mul(sp, sq));
+    let cos = arena.sub(c, d);
+    (sin, cos)
 }
 
 /// `√(a²) = |a|`.

@@ -7,45 +7,24 @@ use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use systems::{SystemA, SystemB};
 
-const TARGET: [f64; 3] = [3.0, 2.0, 4.0];
+use workspace_tests::{algebraic, paper, TARGET};
 
-/// `C = cos^m(β − α)`, `s = sin(β − α)`.
-fn sc(alpha: f64, beta: f64, m: u32) -> (f64, f64) {
-    ((beta - alpha).sin(), (beta - alpha).cos().powi(m as i32))
+/// The paper's closed forms as `compare` takes them.
+fn paper_a(xi: &[f64; 3], g: &Gains, _: f64) -> Control {
+    paper::system_a(xi, &TARGET, g)
 }
 
-/// System A, eqs. (61)–(63).
-fn paper_a(xi: &[f64; 3], g: &Gains, beta0: f64) -> Control {
-    let (x2, x3) = (xi[1] - TARGET[1], xi[2] - TARGET[2]);
-    let rho_alpha = x2.hypot(x3);
-    let alpha = x3.atan2(x2);
-    let beta = xi[0].atan();
-    let gamma = |a: f64, b: f64| b.tan() - a.tan();
-    let (s, c_m) = sc(alpha, beta, g.m);
-    let u1 = -g.k1 * gamma(alpha, beta)
-        - g.k2
-            * (c_m / alpha.cos().powi(2))
-            * (s + (1.0 / g.c) * alpha.cos() * beta.cos() * gamma(alpha, beta0));
-    let u2 = -g.k2 * beta.cos() * c_m * rho_alpha;
-    Control { u1, u2 }
+fn paper_b(xi: &[f64; 3], g: &Gains, _: f64) -> Control {
+    paper::system_b(xi, &TARGET, g)
 }
 
-/// System B, eqs. (71)–(73).
-fn paper_b(xi: &[f64; 3], g: &Gains, beta0: f64) -> Control {
-    let (x2, x3) = (xi[1] - TARGET[1], xi[2] - TARGET[2]);
-    let rho_alpha = x2.hypot(x3);
-    let alpha = x3.atan2(x2);
-    let beta = (xi[0] * xi[0]).atan();
-    let gamma = |a: f64, b: f64| 1.0 / (2.0 * b).tan() - 1.0 / (2.0 * a).tan();
-    let (s, c_m) = sc(alpha, beta, g.m);
-    let bracket = -g.k1 * gamma(alpha, beta)
-        + 2.0
-            * g.k2
-            * (s * c_m / (2.0 * alpha).sin().powi(2))
-            * (1.0 + (1.0 / g.c) * gamma(alpha, beta0) / gamma(alpha, beta));
-    let u1 = -(beta.sin().powi(2) / beta.tan().sqrt()) * bracket;
-    let u2 = -g.k2 * beta.cos() * c_m * rho_alpha;
-    Control { u1, u2 }
+/// The trigonometry-free forms agree too (they are the benchmarks' limit).
+fn algebraic_a(xi: &[f64; 3], g: &Gains, _: f64) -> Control {
+    algebraic::system_a(xi, &TARGET, g)
+}
+
+fn algebraic_b(xi: &[f64; 3], g: &Gains, _: f64) -> Control {
+    algebraic::system_b(xi, &TARGET, g)
 }
 
 fn close(a: f64, b: f64) -> bool {
@@ -106,6 +85,7 @@ fn system_a_matches_eqs_62_63() {
         let system = SystemA::new(TARGET, gains).unwrap();
         let opposite = compare(&system, paper_a, (-3.0, 6.0), 1000);
         assert!(opposite > 100, "only {opposite} states with α ∈ Ω′");
+        compare(&system, algebraic_a, (-3.0, 6.0), 1000);
     }
 }
 
@@ -128,5 +108,6 @@ fn system_b_matches_eqs_72_73() {
         // ξ1 > 0: the closed form (72) takes √(tan β) = ξ1, the sign condition (70)
         let opposite = compare(&system, paper_b, (0.3, 6.0), 1000);
         assert!(opposite > 100, "only {opposite} states with α ∈ Ω′");
+        compare(&system, algebraic_b, (0.3, 6.0), 1000);
     }
 }

@@ -1,0 +1,145 @@
+//! The law of a declaration evaluated at run time by the expression engine's interpreter,
+//! without generating code: for exploring a system without recompiling, and as the
+//! baseline the generated code is measured against.
+
+use controller_symbolic::{ExprId, Tape};
+use proc_macro2::TokenStream;
+
+use crate::derive::Law;
+use crate::{derive, lower, spec};
+
+/// A declaration's law, flattened into interpreter tapes.
+///
+/// # Example
+///
+/// ```
+/// use controller_codegen::interpret::Interpreter;
+///
+/// let law = Interpreter::new(
+///     "pub struct A { state: [xi1, xi2, xi3], g1: [1, 0, 0], g2: [0, 1, xi1],
+///        gamma: |alpha, beta| tan(beta) - tan(alpha), omega: (-PI / 2, PI / 2) }"
+///         .parse()
+///         .unwrap(),
+/// )?;
+/// let target = [3.0, 2.0, 4.0];
+/// let beta0 = law.beta0(&target);
+/// let [u1, u2] = law.control(&[1.0, 4.0, 6.0], &target, [3.0, 1.0, 3.0, 0.5], beta0);
+/// assert!(u1.is_finite() && u2.is_finite());
+/// # Ok::<(), syn::Error>(())
+/// ```
+pub struct Interpreter {
+    /// ρα, α, ρβ, β, cos(β − α) from ξ and ξd.
+    polar: Tape,
+    /// u1, u2 from ξ, ξd, the gains, β0, cos^m(β − α) and the polar coordinates.
+    law: Tape,
+    /// β0 from ξd.
+    beta0: Tape,
+    slots: Slots,
+    symbols: usize,
+    omega: (f64, f64),
+}
+
+/// Where each input sits in the environment.
+struct Slots {
+    state: [usize; 3],
+    target: [usize; 3],
+    gains: [usize; 3],
+    beta0: usize,
+    cos_m: usize,
+}
+
+impl Interpreter {
+    /// Parses, checks and derives the declaration `input` (the body of a
+    /// `polar_controller!` block), reporting every mistake as the macro would.
+    pub fn new(input: TokenStream) -> syn::Result<Self> {
+        let declaration = syn::parse2(input)?;
+        let spec = spec::resolve(&declaration)?;
+        let law = derive::derive(lower::lower(&spec)?);
+        Ok(Self::from_law(&law))
+    }
+
+    fn from_law(law: &Law) -> Self {
+        let arena = &law.system.arena;
+        let parts = &law.parts;
+        let slot = |id: ExprId| arena.as_var(id).expect("a variable").index();
+        let polar = [
+            parts.rho_alpha,
+            parts.alpha,
+            parts.rho_beta,
+            parts.beta,
+            parts.cos_beta_alpha,
+        ];
+        Interpreter {
+            polar: Tape::new(arena, &polar),
+            law: Tape::new(arena, &[law.control.u1, law.control.u2]),
+            beta0: Tape::new(arena, &[parts.beta0_at_target]),
+            slots: Slots {
+                state: law.system.state.map(slot),
+                target: law.system.target.map(slot),
+                gains: [parts.k1, parts.k2, parts.c].map(slot),
+                beta0: slot(parts.beta0),
+                cos_m: slot(parts.cos_m),
+            },
+            symbols: arena.symbol_count(),
+            omega: law.system.omega,
+        }
+    }
+
+    /// The interval Ω of the declaration.
+    pub fn omega(&self) -> (f64, f64) {
+        self.omega
+    }
+
+    /// β0 = arg g*2 at the target ξd.
+    pub fn beta0(&self, target: &[f64; 3]) -> f64 {
+        let mut env = vec![0.0; self.symbols];
+        for (slot, value) in self.slots.target.iter().zip(target) {
+            env[*slot] = *value;
+        }
+        self.beta0.eval(&env)[0]
+    }
+
+    /// The polar coordinates `[ρα, α, ρβ, β]` of ξ.
+    pub fn polar(&self, xi: &[f64; 3], target: &[f64; 3]) -> [f64; 4] {
+        let out = self
+            .polar
+            .eval(&self.environment(xi, target, [0.0; 4], 0.0));
+        [out[0], out[1], out[2], out[3]]
+    }
+
+    /// `[u1, u2]` at ξ for the target ξd, the gains `[k1, k2, m, c]` and β0, unchecked:
+    /// the caller checks feasibility (the generated code's checks are not interpreted).
+    pub fn control(
+        &self,
+        xi: &[f64; 3],
+        target: &[f64; 3],
+        gains: [f64; 4],
+        beta0: f64,
+    ) -> [f64; 2] {
+        let mut env = self.environment(xi, target, gains, beta0);
+        let cos_beta_alpha = self.polar.eval(&env)[4];
+        env[self.slots.cos_m] = cos_beta_alpha.powi(gains[2] as i32);
+        let out = self.law.eval(&env);
+        [out[0], out[1]]
+    }
+
+    fn environment(
+        &self,
+        xi: &[f64; 3],
+        target: &[f64; 3],
+        gains: [f64; 4],
+        beta0: f64,
+    ) -> Vec<f64> {
+        let mut env = vec![0.0; self.symbols];
+        for i in 0..3 {
+            env[self.slots.state[i]] = xi[i];
+            env[self.slots.target[i]] = target[i];
+        }
+        let [k1, k2, _, c] = gains;
+        for (slot, value) in self.slots.gains.iter().zip([k1, k2, c]) {
+            env[*slot] = value;
+        }
+        env[self.slots.beta0] = beta0;
+        env
+    }
+}
