@@ -40,7 +40,7 @@ fn compare<S: PolarSystem>(
     wanted: usize,
 ) -> usize {
     let mut rng = StdRng::seed_from_u64(0x5eed);
-    let (mut compared, mut opposite) = (0, 0);
+    let (mut compared, mut opposite, mut worst) = (0, 0, 0.0f64);
     while compared < wanted {
         let xi = [
             rng.random_range(xi1_range.0..xi1_range.1),
@@ -63,7 +63,11 @@ fn compare<S: PolarSystem>(
         );
         compared += 1;
         opposite += usize::from(branch == Branch::Opposite);
+        for (a, b) in [(generated.u1, expected.u1), (generated.u2, expected.u2)] {
+            worst = worst.max((a - b).abs() / a.abs().max(b.abs()).max(1e-300));
+        }
     }
+    println!("{}: worst relative difference {worst:.2e} over {wanted} states", system.name());
     opposite
 }
 
