@@ -43,3 +43,20 @@ fn system_b_expansion_parses_and_has_no_errors() {
         "a struct, its methods and the trait impl"
     );
 }
+
+#[test]
+fn operation_counts_are_documented() {
+    // the rustdoc of each generated struct states the operation count of its law
+    for name in ["SystemA", "SystemB"] {
+        let text = expand(name).to_token_stream().to_string();
+        let line = text
+            .split("computes u1 and u2 from ξ in ")
+            .nth(1)
+            .expect("the count in the docs");
+        let count = &line[..line.find(')').unwrap() + 1];
+        println!("{name}: {count}");
+        let total: usize = count.split_whitespace().next().unwrap().parse().unwrap();
+        // SymPy's cse() of the same laws counts 64 (A) and 83 (B); see docs/performance.md
+        assert!(total < 120, "{name}: {count}");
+    }
+}

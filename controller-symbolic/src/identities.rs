@@ -68,7 +68,8 @@ fn inverse_pair(arena: &mut Arena, f: Func, a: ExprId) -> Option<ExprId> {
 
 /// `sin`, `cos`, `tan`, `cot`, `sec`, `csc` of an angle whose sine and cosine are
 /// algebraic: `atan2(y, x)` (sine y/r, cosine x/r with r = √(x² + y²)), or a sum of
-/// integer multiples of such angles and constants. E.g. `tan(atan2(y, x)) = y/x` and
+/// integer multiples of such angles and constants. E.g. `tan(atan2(y, x)) = y/x`,
+/// `cot(2 atan2(y, x)) = (x² − y²)/(2xy)` and
 /// `sin(atan2(b, a) − atan2(d, c)) = (b c − a d) / (√(a² + b²) √(c² + d²))`.
 fn trig_of_an_algebraic_angle(arena: &mut Arena, f: Func, a: ExprId) -> Option<ExprId> {
     if !matches!(
@@ -77,42 +78,59 @@ fn trig_of_an_algebraic_angle(arena: &mut Arena, f: Func, a: ExprId) -> Option<E
     ) {
         return None;
     }
-    let (sin, cos) = sin_cos(arena, a)?;
+    let Unscaled { sin, cos, radius } = sin_cos(arena, a)?;
     Some(match f {
-        Func::Sin => sin,
-        Func::Cos => cos,
+        Func::Sin => arena.div(sin, radius),
+        Func::Cos => arena.div(cos, radius),
         Func::Tan => arena.div(sin, cos),
         Func::Cot => arena.div(cos, sin),
-        Func::Sec => arena.pow(cos, -1),
-        _ => arena.pow(sin, -1),
+        Func::Sec => arena.div(radius, cos),
+        _ => arena.div(radius, sin),
     })
 }
 
 /// The largest multiple of an angle expanded by [`sin_cos`].
 const MAX_MULTIPLE: f64 = 4.0;
 
-/// `(sin a, cos a)` as algebraic expressions, if `a` is built from `atan2` angles (at
-/// least one), constants, integer multiples and sums.
-fn sin_cos(arena: &mut Arena, a: ExprId) -> Option<(ExprId, ExprId)> {
+/// sin θ = `sin` / `radius`, cos θ = `cos` / `radius`: keeping the common radius apart
+/// lets it cancel from tan, cot and from sums of angles.
+#[derive(Clone, Copy)]
+struct Unscaled {
+    sin: ExprId,
+    cos: ExprId,
+    radius: ExprId,
+}
+
+/// sin and cos of `a` as algebraic expressions over a common radius, if `a` is built
+/// from `atan2` angles (at least one), constants, integer multiples and sums.
+fn sin_cos(arena: &mut Arena, a: ExprId) -> Option<Unscaled> {
     match arena.node(a).clone() {
-        Node::Call2(Func2::Atan2, [y, x]) => {
-            let r = arena.hypot(x, y);
-            Some((arena.div(y, r), arena.div(x, r)))
-        }
+        Node::Call2(Func2::Atan2, [y, x]) => Some(Unscaled {
+            sin: y,
+            cos: x,
+            radius: arena.hypot(x, y),
+        }),
         Node::Mul(factors) => {
             let [n, angle] = *factors else { return None };
             let n = arena.as_constant(n)?;
             if n.fract() != 0.0 || n.abs() > MAX_MULTIPLE {
                 return None;
             }
-            let (sin, cos) = sin_cos(arena, angle)?;
-            Some(multiple(arena, n as i32, sin, cos))
+            let base = sin_cos(arena, angle)?;
+            Some(multiple(arena, n as i32, base))
         }
         Node::Add(terms) => {
             let mut parts = Vec::with_capacity(terms.len());
             for &term in terms.iter() {
                 parts.push(match arena.as_constant(term) {
-                    Some(c) => (arena.constant(c.sin()), arena.constant(c.cos())),
+                    Some(c) => {
+                        let one = arena.constant(1.0);
+                        Unscaled {
+                            sin: arena.constant(c.sin()),
+                            cos: arena.constant(c.cos()),
+                            radius: one,
+                        }
+                    }
                     None => sin_cos(arena, term)?,
                 });
             }
@@ -122,27 +140,31 @@ fn sin_cos(arena: &mut Arena, a: ExprId) -> Option<(ExprId, ExprId)> {
     }
 }
 
-/// `(sin nθ, cos nθ)` from `(sin θ, cos θ)`, by repeated angle sums.
-fn multiple(arena: &mut Arena, n: i32, sin: ExprId, cos: ExprId) -> (ExprId, ExprId) {
+/// sin nθ, cos nθ from sin θ, cos θ, by repeated angle sums.
+fn multiple(arena: &mut Arena, n: i32, base: Unscaled) -> Unscaled {
     let base = if n < 0 {
-        (arena.neg(sin), cos)
+        Unscaled {
+            sin: arena.neg(base.sin),
+            ..base
+        }
     } else {
-        (sin, cos)
+        base
     };
     (1..n.abs()).fold(base, |acc, _| angle_sum(arena, acc, base))
 }
 
-/// `sin(p + q) = sin p cos q + cos p sin q`, `cos(p + q) = cos p cos q − sin p sin q`.
-fn angle_sum(
-    arena: &mut Arena,
-    (sp, cp): (ExprId, ExprId),
-    (sq, cq): (ExprId, ExprId),
-) -> (ExprId, ExprId) {
-    let (a, b) = (arena.mul(sp, cq), arena.mul(cp, sq));
+/// sin(p + q) = sin p cos q + cos p sin q, cos(p + q) = cos p cos q − sin p sin q, over
+/// the product of the radii.
+fn angle_sum(arena: &mut Arena, p: Unscaled, q: Unscaled) -> Unscaled {
+    let (a, b) = (arena.mul(p.sin, q.cos), arena.mul(p.cos, q.sin));
     let sin = arena.add(a, b);
-    let (c, d) = (arena.mul(cp, cq), arena.mul(sp, sq));
+    let (c, d) = (arena.mul(p.cos, q.cos), arena.mul(p.sin, q.sin));
     let cos = arena.sub(c, d);
-    (sin, cos)
+    Unscaled {
+        sin,
+        cos,
+        radius: arena.mul(p.radius, q.radius),
+    }
 }
 
 /// `√(a²) = |a|`.

@@ -67,7 +67,10 @@ fn compare<S: PolarSystem>(
             worst = worst.max((a - b).abs() / a.abs().max(b.abs()).max(1e-300));
         }
     }
-    println!("{}: worst relative difference {worst:.2e} over {wanted} states", system.name());
+    println!(
+        "{}: worst relative difference {worst:.2e} over {wanted} states",
+        system.name()
+    );
     opposite
 }
 
