@@ -15,6 +15,23 @@ pub(crate) struct Law {
     pub(crate) system: System,
     pub(crate) parts: Parts,
     pub(crate) control: ControlLaw,
+    /// What `control` computes from ξ.
+    pub(crate) from_state: Measured,
+    /// What `control_from_error` computes from x: the same with ξ = x + ξd substituted,
+    /// so every x = ξ − ξd in the law cancels symbolically to x itself.
+    pub(crate) from_error: Measured,
+    /// The error variables x1, x2, x3 of `from_error`.
+    pub(crate) error_vars: [ExprId; 3],
+}
+
+/// The roots a control method computes: first the polar coordinates and the vectors
+/// the feasibility checks need, then the law.
+#[derive(Clone, Copy)]
+pub(crate) struct Measured {
+    /// ρα, ρβ, cos(β − α), x2, x3, g22, g23.
+    pub(crate) polar: [ExprId; 7],
+    /// u1, u2, h1 g11, ∂γ/∂β.
+    pub(crate) law: [ExprId; 4],
 }
 
 /// The quantities the law is built from.
@@ -96,11 +113,48 @@ pub(crate) fn derive(mut system: System) -> Law {
         sin_over_gamma,
     };
     let control = control_law(&mut system, &parts);
+    let from_state = Measured {
+        polar: [
+            parts.rho_alpha,
+            parts.rho_beta,
+            parts.cos_beta_alpha,
+            parts.error[1],
+            parts.error[2],
+            system.g2[1],
+            system.g2[2],
+        ],
+        law: [
+            control.u1,
+            control.u2,
+            control.h1_g11,
+            control.gamma_dbeta_at_state,
+        ],
+    };
+    let (error_vars, from_error) = in_error(&mut system, from_state);
     Law {
         system,
         parts,
         control,
+        from_state,
+        from_error,
+        error_vars,
     }
+}
+
+/// The roots of `from_state` with ξ = x + ξd, in new variables x (named so that no
+/// declaration can use the names).
+fn in_error(system: &mut System, from_state: Measured) -> ([ExprId; 3], Measured) {
+    let a = &mut system.arena;
+    let error_vars = ["x₁", "x₂", "x₃"].map(|name| a.var(name));
+    let pairs: Vec<(Symbol, ExprId)> = (0..3)
+        .map(|i| {
+            let xi = a.add(error_vars[i], system.target[i]);
+            (a.as_var(system.state[i]).expect("a variable"), xi)
+        })
+        .collect();
+    let polar = from_state.polar.map(|root| a.substitute_all(root, &pairs));
+    let law = from_state.law.map(|root| a.substitute_all(root, &pairs));
+    (error_vars, Measured { polar, law })
 }
 
 /// `[ρα, α, ρβ, β, cos(β − α), β0]` from the error x: ρα = ‖x*‖, α = arg x*,

@@ -221,11 +221,7 @@ fn control_inputs(law: &Law, measured: Measured, input: &Ident) -> Inputs {
     match measured {
         Measured::State => state_and_parameters(law, input),
         Measured::Error => {
-            let mut inputs = components(law.parts.error, "x", &quote!(#input));
-            for (i, &var) in law.system.state.iter().enumerate() {
-                let name = format_ident!("xi_{}", i, span = Span::mixed_site());
-                inputs.push((var, name, Some(quote!(#input[#i] + self.target[#i]))));
-            }
+            let mut inputs = components(law.error_vars, "x", &quote!(#input));
             let parameters = state_and_parameters(law, input).0;
             inputs.extend(parameters.into_iter().skip(3));
             Inputs(inputs)
@@ -247,24 +243,11 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
     let mut emitter = Emitter::new(arena, &math);
     // the angles themselves are needed only to report an infeasible state: Ω and Ω′ are
     // tested on the vectors x* and g*2, without an atan2
-    let [_, x2, x3] = parts.error;
-    let [_, g22, g23] = law.system.g2;
-    let stage1 = [
-        parts.rho_alpha,
-        parts.rho_beta,
-        parts.cos_beta_alpha,
-        x2,
-        x3,
-        g22,
-        g23,
-    ];
-    let control = &law.control;
-    let stage2 = [
-        control.u1,
-        control.u2,
-        control.h1_g11,
-        control.gamma_dbeta_at_state,
-    ];
+    let roots = match measured {
+        Measured::State => law.from_state,
+        Measured::Error => law.from_error,
+    };
+    let (stage1, stage2) = (roots.polar, roots.law);
     let all: Vec<ExprId> = stage1.iter().chain(&stage2).copied().collect();
     let lets = control_inputs(law, measured, &xi).bind(arena, &mut emitter, &all);
     let polar = emitter.emit(&stage1);
