@@ -74,21 +74,24 @@ fn compare<S: PolarSystem>(
     opposite
 }
 
+/// The paper's gains, m = 1 with other gains, and m = 9.
+const GAINS: [Gains; 3] = [
+    Gains::PAPER,
+    Gains {
+        k1: 1.5,
+        k2: 0.7,
+        m: 1,
+        c: 2.0,
+    },
+    Gains {
+        m: 9,
+        ..Gains::PAPER
+    },
+];
+
 #[test]
 fn system_a_matches_eqs_62_63() {
-    for gains in [
-        Gains::PAPER,
-        Gains {
-            k1: 1.5,
-            k2: 0.7,
-            m: 1,
-            c: 2.0,
-        },
-        Gains {
-            m: 9,
-            ..Gains::PAPER
-        },
-    ] {
+    for gains in GAINS {
         let system = SystemA::new(TARGET, gains).unwrap();
         let opposite = compare(&system, paper_a, (-3.0, 6.0), 1000);
         assert!(opposite > 100, "only {opposite} states with α ∈ Ω′");
@@ -98,19 +101,7 @@ fn system_a_matches_eqs_62_63() {
 
 #[test]
 fn system_b_matches_eqs_72_73() {
-    for gains in [
-        Gains::PAPER,
-        Gains {
-            k1: 1.5,
-            k2: 0.7,
-            m: 1,
-            c: 2.0,
-        },
-        Gains {
-            m: 9,
-            ..Gains::PAPER
-        },
-    ] {
+    for gains in GAINS {
         let system = SystemB::new(TARGET, gains).unwrap();
         // ξ1 > 0: the closed form (72) takes √(tan β) = ξ1, the sign condition (70)
         let opposite = compare(&system, paper_b, (0.3, 6.0), 1000);
