@@ -5,9 +5,10 @@ use controller_symbolic::{ExprId, Func, Func2, Symbol};
 
 use crate::lower::System;
 
-/// Where |sin(β − α)| falls below this, s/γ is evaluated by its series about the line
-/// γ = 0 instead of as a quotient (see [`sin_over_gamma`]). At this distance the quotient
-/// has lost about 12 digits and the series about as many; both are good to ~1e-11.
+/// Where |sin(β − α)| falls below this (and γ is as small as the line γ = 0 makes it), s/γ
+/// is evaluated by its series about that line instead of as a quotient (see
+/// [`sin_over_gamma`]). At this distance the quotient loses about 4 digits to rounding
+/// and the series' truncation error is of order 1e-12: both are good to ~1e-11.
 pub(crate) const SINGULAR_GUARD: f64 = 1e-4;
 
 /// A system with its derived law; every quantity a node of the system's arena.
@@ -217,15 +218,15 @@ fn cross(a: &mut controller_symbolic::Arena, u: [ExprId; 2], v: [ExprId; 2]) -> 
 /// s/γ with s = sin(β − α), finite across γ = 0 (assumption A8).
 ///
 /// Away from the line (|s| ≥ [`SINGULAR_GUARD`]) it is the quotient. Near it, with
-/// σ = sgn cos(β − α) (+1 near α = β, −1 near α = β ⊕ π) and δ = σ s the distance of β
-/// from the zero of γ(α, ·), expanding γ about the current β gives
+/// σ = sgn cos(β − α) (+1 near α = β, −1 near α = β ⊕ π) and δ = asin(σ s) the distance of
+/// β from the zero of γ(α, ·), expanding γ about the current β gives
 /// γ = γβ δ − γββ δ²/2 + γβββ δ³/6 + O(δ⁴), so
 ///
 /// ```text
 /// s/γ = σ / (γβ − σ γββ s/2 + (γβββ + γβ) s²/6) + O(s³)
 /// ```
 ///
-/// whose value at s = 0 is the limit σ/γβ (L'Hôpital along β, see EQUATIONS.md).
+/// whose value at s = 0 is the limit σ/γβ (L'Hôpital along β).
 fn sin_over_gamma(system: &mut System, gamma_dbeta: ExprId) -> ExprId {
     let a = &mut system.arena;
     let beta_s = a.as_var(system.beta).expect("a variable");
@@ -248,9 +249,15 @@ fn sin_over_gamma(system: &mut System, gamma_dbeta: ExprId) -> ExprId {
     };
     let denominator = a.sum([gamma_dbeta, linear, quadratic]);
     let series = a.div(sigma, denominator);
+    // the series only where γ vanishes too: s = 0 with γ ≠ 0 (β = α ⊕ π inside a wide Ω)
+    // is an ordinary zero of the quotient
     let guard = a.constant(SINGULAR_GUARD);
     let abs_s = a.call(Func::Abs, s);
-    a.select(guard, abs_s, quotient, series)
+    let abs_gamma = a.call(Func::Abs, system.gamma);
+    let abs_gamma_dbeta = a.call(Func::Abs, gamma_dbeta);
+    let near_zero_of_gamma = a.scale(2.0 * SINGULAR_GUARD, abs_gamma_dbeta);
+    let on_the_line = a.select(near_zero_of_gamma, abs_gamma, quotient, series);
+    a.select(guard, abs_s, quotient, on_the_line)
 }
 
 /// u2 (27), u1 (31): first in the angle and ρ variables, then in ξ.

@@ -38,7 +38,7 @@ pub(crate) fn items(
 
         #(#attrs)*
         #docs
-        #[derive(Clone, Copy, Debug, PartialEq)]
+        #[derive(::core::clone::Clone, ::core::marker::Copy, ::core::fmt::Debug, ::core::cmp::PartialEq)]
         #vis struct #name {
             target: [f64; 3],
             gains: ::controller_core::Gains,
@@ -67,7 +67,7 @@ pub(crate) fn items(
         }
 
         impl ::controller_core::PolarSystem for #name {
-            fn name(&self) -> &'static str { stringify!(#name) }
+            fn name(&self) -> &'static str { ::core::stringify!(#name) }
             fn target(&self) -> [f64; 3] { self.target }
             fn gains(&self) -> ::controller_core::Gains { self.gains }
             fn omega(&self) -> ::controller_core::angle::Omega { Self::OMEGA }
@@ -166,21 +166,11 @@ fn body(
 /// and checks β0 ∈ Ω.
 fn constructor(law: &Law) -> TokenStream {
     let target = local("target");
-    let inputs: Vec<(ExprId, Ident, Option<TokenStream>)> = (0..3)
-        .map(|i| {
-            (
-                law.system.target[i],
-                format_ident!("target_{}", i, span = Span::mixed_site()),
-                Some(quote!(#target[#i])),
-            )
-        })
-        .collect();
-    let beta0 = body(
-        law,
-        &Inputs(inputs),
-        &[law.parts.beta0_at_target],
-        |mut out| out.remove(0),
-    );
+    let inputs = Inputs(components(law.system.target, "target", &quote!(#target)));
+    let beta0 = body(law, &inputs, &[law.parts.beta0_at_target], |mut out| {
+        out.remove(0)
+    });
+    let [gains, index, value, beta0_local] = ["gains", "index", "value", "beta0"].map(local);
     quote! {
         /// A controller driving the system to `target` (ξd) with `gains`.
         ///
@@ -188,20 +178,24 @@ fn constructor(law: &Law) -> TokenStream {
         ///
         /// A gain out of range, a non-finite target, or a target where β0 = arg g*2(ξd)
         /// lies outside Ω.
-        pub fn new(#target: [f64; 3], gains: ::controller_core::Gains)
+        pub fn new(#target: [f64; 3], #gains: ::controller_core::Gains)
             -> ::core::result::Result<Self, ::controller_core::ConfigError>
         {
-            gains.validate()?;
-            for (index, &value) in #target.iter().enumerate() {
-                if !value.is_finite() {
-                    return Err(::controller_core::ConfigError::NonFiniteTarget { index, value });
+            #gains.validate()?;
+            for (#index, &#value) in #target.iter().enumerate() {
+                if !#value.is_finite() {
+                    return ::core::result::Result::Err(
+                        ::controller_core::ConfigError::NonFiniteTarget { index: #index, value: #value },
+                    );
                 }
             }
-            let beta0: f64 = { #beta0 };
-            if !Self::OMEGA.contains(beta0) {
-                return Err(::controller_core::ConfigError::Beta0OutsideOmega { beta0, omega: Self::OMEGA });
+            let #beta0_local: f64 = { #beta0 };
+            if !Self::OMEGA.contains(#beta0_local) {
+                return ::core::result::Result::Err(
+                    ::controller_core::ConfigError::Beta0OutsideOmega { beta0: #beta0_local, omega: Self::OMEGA },
+                );
             }
-            Ok(Self { target: #target, gains, beta0 })
+            ::core::result::Result::Ok(Self { target: #target, gains: #gains, beta0: #beta0_local })
         }
     }
 }
@@ -273,6 +267,7 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
     let law_names = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
     let [u1, u2, h1_g11, gamma_dbeta] = &law_names;
     let error = quote!(::controller_core::ControlError);
+    let [index, value, angle] = ["index", "value", "angle"].map(local);
     let (method, doc) = match measured {
         Measured::State => (
             local_method("control"),
@@ -294,38 +289,38 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
         pub fn #method(&self, #xi: &[f64; 3])
             -> ::core::result::Result<::controller_core::Control, #error>
         {
-            for (index, &value) in #xi.iter().enumerate() {
-                if !value.is_finite() {
-                    return Err(#error::NonFiniteState { index, value });
+            for (#index, &#value) in #xi.iter().enumerate() {
+                if !#value.is_finite() {
+                    return ::core::result::Result::Err(#error::NonFiniteState { index: #index, value: #value });
                 }
             }
             #lets
             #(#polar_bindings)*
             #(let #names: f64 = #polar_values;)*
             if !(#rho_alpha > 0.0) {
-                return Err(#error::RhoAlphaZero);
+                return ::core::result::Result::Err(#error::RhoAlphaZero);
             }
             if !Self::OMEGA_DIRECTIONS.contains([#g22, #g23]) {
-                let beta = ::controller_core::math::atan2(#g23, #g22);
-                return Err(#error::BetaOutsideOmega { beta, omega: Self::OMEGA });
+                let #angle = ::controller_core::math::atan2(#g23, #g22);
+                return ::core::result::Result::Err(#error::BetaOutsideOmega { beta: #angle, omega: Self::OMEGA });
             }
             if Self::OMEGA_DIRECTIONS.branch([#x2, #x3]).is_none() {
-                let alpha = ::controller_core::math::atan2(#x3, #x2);
-                return Err(#error::AlphaOutsideDomain { alpha, omega: Self::OMEGA });
+                let #angle = ::controller_core::math::atan2(#x3, #x2);
+                return ::core::result::Result::Err(#error::AlphaOutsideDomain { alpha: #angle, omega: Self::OMEGA });
             }
             let #cos_m: f64 = ::controller_core::math::powi(#cos_beta_alpha, self.gains.m as i32);
             #(#law_bindings)*
             #(let #law_names: f64 = #law_values;)*
             if #h1_g11 == 0.0 || !#h1_g11.is_finite() {
-                return Err(#error::InputGainVanishes { h1_g11: #h1_g11 });
+                return ::core::result::Result::Err(#error::InputGainVanishes { h1_g11: #h1_g11 });
             }
             if #gamma_dbeta == 0.0 {
-                return Err(#error::GammaDbetaVanishes);
+                return ::core::result::Result::Err(#error::GammaDbetaVanishes);
             }
             if !(#u1.is_finite() && #u2.is_finite()) {
-                return Err(#error::NonFiniteControl { u1: #u1, u2: #u2 });
+                return ::core::result::Result::Err(#error::NonFiniteControl { u1: #u1, u2: #u2 });
             }
-            Ok(::controller_core::Control { u1: #u1, u2: #u2 })
+            ::core::result::Result::Ok(::controller_core::Control { u1: #u1, u2: #u2 })
         }
     }
 }

@@ -124,11 +124,18 @@ fn check_names(spec: &Spec<'_>, errors: &mut Errors) {
             );
         }
     }
+    let targets: Vec<String> = states.iter().map(|name| format!("{name}_d")).collect();
     for angle in [spec.gamma.alpha, spec.gamma.beta] {
-        if states.contains(&angle.to_string()) {
+        let name = angle.to_string();
+        if states.contains(&name) || targets.contains(&name) {
+            let what = if states.contains(&name) {
+                "a state"
+            } else {
+                "a state's target"
+            };
             errors.at(
                 angle,
-                format_args!("the angle `{angle}` has the name of a state; choose another name"),
+                format_args!("the angle `{angle}` has the name of {what}; choose another name"),
             );
         }
     }

@@ -14,8 +14,8 @@ pub enum ConfigError {
         /// The value given.
         value: f64,
     },
-    /// `m` must be odd (`m = 2k + 1`, so cos^m keeps the sign of cos).
-    EvenExponent {
+    /// `m` must be odd (`m = 2k + 1`, so cos^m keeps the sign of cos) and fit an `i32`.
+    Exponent {
         /// The value given.
         m: u32,
     },
@@ -48,8 +48,11 @@ impl fmt::Display for ConfigError {
             ConfigError::Gain { name, value } => {
                 write!(f, "gain `{name}` must be positive and finite, got {value}")
             }
-            ConfigError::EvenExponent { m } => {
-                write!(f, "gain `m` must be odd (m = 2k + 1), got {m}")
+            ConfigError::Exponent { m } => {
+                write!(
+                    f,
+                    "gain `m` must be odd (m = 2k + 1) and below 2³¹, got {m}"
+                )
             }
             ConfigError::NonFiniteTarget { index, value } => {
                 write!(f, "target component {} is not finite: {value}", index + 1)
@@ -95,10 +98,15 @@ pub enum ControlError {
         /// The design interval.
         omega: Omega,
     },
-    /// h1 g11 = 0: u1 does not act on β here (assumptions A3, A4).
+    /// h1 g11 = 0 (or is not finite): u1 does not act on β here (assumptions A3, A4).
     InputGainVanishes {
         /// The value of h1 g11.
         h1_g11: f64,
+    },
+    /// g11 = 0 (or is not finite) here: u1 does not act on x1 (assumption A3).
+    G11Vanishes {
+        /// The value of g11.
+        g11: f64,
     },
     /// ∂γ/∂β = 0 here (assumption A7).
     GammaDbetaVanishes,
@@ -115,7 +123,11 @@ impl fmt::Display for ControlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ControlError::NonFiniteState { index, value } => {
-                write!(f, "state component ξ{} is not finite: {value}", index + 1)
+                write!(
+                    f,
+                    "component {} of the measured state is not finite: {value}",
+                    index + 1
+                )
             }
             ControlError::RhoAlphaZero => {
                 write!(f, "ρα = ‖x*‖ = 0: α is undefined where x2 = x3 = 0")
@@ -131,6 +143,9 @@ impl fmt::Display for ControlError {
                 f,
                 "h1·g11 = {h1_g11} here: u1 does not act on β (assumptions A3, A4)"
             ),
+            ControlError::G11Vanishes { g11 } => {
+                write!(f, "g11 = {g11} here: u1 does not act on x1 (assumption A3)")
+            }
             ControlError::GammaDbetaVanishes => {
                 write!(f, "∂γ/∂β = 0 here (assumption A7)")
             }

@@ -42,8 +42,8 @@ impl Gains {
                 return Err(ConfigError::Gain { name, value });
             }
         }
-        if self.m % 2 == 0 {
-            return Err(ConfigError::EvenExponent { m: self.m });
+        if self.m % 2 == 0 || i32::try_from(self.m).is_err() {
+            return Err(ConfigError::Exponent { m: self.m });
         }
         Ok(())
     }
@@ -96,14 +96,21 @@ mod tests {
                     m: 0,
                     ..Gains::PAPER
                 },
-                "gain `m` must be odd (m = 2k + 1), got 0",
+                "gain `m` must be odd (m = 2k + 1) and below 2³¹, got 0",
             ),
             (
                 Gains {
                     m: 4,
                     ..Gains::PAPER
                 },
-                "gain `m` must be odd (m = 2k + 1), got 4",
+                "gain `m` must be odd (m = 2k + 1) and below 2³¹, got 4",
+            ),
+            (
+                Gains {
+                    m: u32::MAX,
+                    ..Gains::PAPER
+                },
+                "gain `m` must be odd (m = 2k + 1) and below 2³¹, got 4294967295",
             ),
         ];
         for (gains, message) in cases {

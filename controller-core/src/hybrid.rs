@@ -85,7 +85,7 @@ impl Hybrid {
             Mode::Local => {
                 let g11 = system.g1(xi)[0];
                 if g11 == 0.0 || !g11.is_finite() {
-                    return Err(ControlError::InputGainVanishes { h1_g11: g11 });
+                    return Err(ControlError::G11Vanishes { g11 });
                 }
                 let u1 = -(system.gains().k1 / g11) * x[0];
                 if !u1.is_finite() {

@@ -66,11 +66,10 @@ impl Linearization {
 /// # Ok::<(), controller_core::ConfigError>(())
 /// ```
 pub fn tune(omega0: f64, zeta: f64, k2: f64, m: u32) -> Result<Gains, ConfigError> {
-    if !(omega0.is_finite() && omega0 > 0.0) {
-        return Err(ConfigError::Gain {
-            name: "omega0",
-            value: omega0,
-        });
+    for (name, value) in [("omega0", omega0), ("zeta", zeta)] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(ConfigError::Gain { name, value });
+        }
     }
     let gains = Gains {
         k1: 2.0 * zeta * omega0,

@@ -122,39 +122,49 @@ impl Arena {
         let mut coefficient = 1.0;
         let mut powers: BTreeMap<ExprId, i64> = BTreeMap::new();
         for factor in factors {
-            self.collect_factor(factor, 1, &mut coefficient, &mut powers);
+            self.collect_factor(factor, &mut coefficient, &mut powers);
         }
         if coefficient == 0.0 {
             return self.constant(0.0);
         }
         let mut operands = Vec::with_capacity(powers.len() + 1);
+        let mut simplified = Vec::new();
         for (base, exponent) in powers {
-            if exponent != 0 {
-                operands.push(self.integer_power(base, exponent));
+            if exponent == 0 {
+                continue;
+            }
+            let power = self.integer_power(base, exponent);
+            match self.node(power) {
+                Node::Pow(b, _) if *b == base => operands.push(power),
+                _ if power == base => operands.push(power),
+                // an identity changed the base (√a · √a = a): multiply it in again
+                _ => simplified.push(power),
             }
         }
-        self.finish_product(coefficient, operands)
+        if simplified.is_empty() {
+            return self.finish_product(coefficient, operands);
+        }
+        let c = self.constant(coefficient);
+        self.product(operands.into_iter().chain(simplified).chain([c]))
     }
 
-    /// Multiplies `factor^exponent` into a product under construction.
+    /// Multiplies `factor` into a product under construction.
     fn collect_factor(
         &mut self,
         factor: ExprId,
-        exponent: i64,
         coefficient: &mut f64,
         powers: &mut BTreeMap<ExprId, i64>,
     ) {
         match self.node(factor).clone() {
-            Node::Const(c) if c.value() != 0.0 || exponent > 0 => {
-                *coefficient *= c.value().powi(exponent as i32);
-            }
+            Node::Const(c) if c.value() != 0.0 => *coefficient *= c.value(),
+            Node::Const(_) => *coefficient = 0.0,
             Node::Mul(operands) => {
                 for &operand in operands.iter() {
-                    self.collect_factor(operand, exponent, coefficient, powers);
+                    self.collect_factor(operand, coefficient, powers);
                 }
             }
-            Node::Pow(base, n) => *powers.entry(base).or_insert(0) += i64::from(n) * exponent,
-            _ => *powers.entry(factor).or_insert(0) += exponent,
+            Node::Pow(base, n) => *powers.entry(base).or_insert(0) += i64::from(n),
+            _ => *powers.entry(factor).or_insert(0) += 1,
         }
     }
 

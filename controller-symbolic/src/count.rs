@@ -99,7 +99,8 @@ impl fmt::Display for OpCount {
             self.calls
         )?;
         if self.comparisons > 0 {
-            write!(f, ", {} comparisons", self.comparisons)?;
+            let plural = if self.comparisons == 1 { "" } else { "s" };
+            write!(f, ", {} comparison{plural}", self.comparisons)?;
         }
         write!(f, ")")
     }

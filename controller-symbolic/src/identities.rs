@@ -1,7 +1,11 @@
 //! Exact identities applied on construction, one function per identity.
 //!
 //! Each returns `Some(simplified)` when it applies. Only identities that hold wherever
-//! both sides are defined (over the reals) are used, so evaluation never changes.
+//! the original expression is defined over the reals are used, so a defined value never
+//! changes; where the original is undefined (a NaN, e.g. `(√a)²` for a < 0 or
+//! `sin(asin a)` for |a| > 1) the simplified form may have a value, as in every CAS.
+//! One exception the caller must guard: the trigonometry of `atan2(0, 0)` (an angle of 0
+//! by convention) becomes 0/0.
 
 use crate::func::{Func, Func2};
 use crate::node::{ExprId, Node};

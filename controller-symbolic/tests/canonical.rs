@@ -287,3 +287,18 @@ fn a_select_differentiates_branchwise() {
     let three_x2 = a.scale(3.0, x2);
     assert_eq!(derivative, a.select(x, y, two_x, three_x2));
 }
+
+#[test]
+fn a_product_that_simplifies_a_base_is_collected_again() {
+    let (mut a, x, y, _) = setup();
+    // √x · √x = x, so √x · √x · x⁻¹ is 1, and √(2y)² · x is the plain 2xy
+    let sqrt_x = a.call(Func::Sqrt, x);
+    let inverse = a.pow(x, -1);
+    let one = a.product([sqrt_x, sqrt_x, inverse]);
+    assert_eq!(a.as_constant(one), Some(1.0));
+    let two_y = a.scale(2.0, y);
+    let root = a.call(Func::Sqrt, two_y);
+    let product = a.product([root, root, x]);
+    let xy = a.mul(x, y);
+    assert_eq!(product, a.scale(2.0, xy));
+}

@@ -20,7 +20,10 @@ fn a_non_finite_state_is_named() {
     let a = SystemA::new(TARGET, Gains::PAPER).unwrap();
     let error = a.control(&[1.0, f64::NAN, 4.0]).unwrap_err();
     assert!(matches!(error, ControlError::NonFiniteState { index: 1, value } if value.is_nan()));
-    assert_eq!(error.to_string(), "state component ξ2 is not finite: NaN");
+    assert_eq!(
+        error.to_string(),
+        "component 2 of the measured state is not finite: NaN"
+    );
 }
 
 #[test]
@@ -79,7 +82,7 @@ fn bad_configurations_are_rejected() {
         },
     )
     .unwrap_err();
-    assert_eq!(error, ConfigError::EvenExponent { m: 2 });
+    assert_eq!(error, ConfigError::Exponent { m: 2 });
 }
 
 #[test]

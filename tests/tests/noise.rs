@@ -7,9 +7,9 @@ use controller_core::Gains;
 use systems::experiments::{TARGET, XI0_OMEGA};
 use systems::SystemB;
 
-/// Sim B1 for 60 s under the hybrid law, with noise of σ = 2e-5 on the measured ξ (α then carries noise of
-/// about σ/ρα ≈ 0.02 rad at the dead zone) (a
-/// 1 kHz sensor: a new sample every 1 ms step).
+/// Sim B1 for 60 s under the hybrid law, with noise of σ = 2e-5 on the measured ξ from a
+/// 1 kHz sensor (a new sample every 1 ms step); α then carries noise of about σ/ρα ≈
+/// 0.02 rad at the dead zone.
 fn noisy_b1(hybrid: Hybrid, seed: u64) -> Trajectory {
     let system = SystemB::new(TARGET, Gains::PAPER).unwrap();
     let closed_loop = ClosedLoop::new(&system)

@@ -92,7 +92,13 @@ proptest! {
     #[test]
     fn system_a_always_answers(kind in kind(), xi in [component(), component(), component()], k in -60..20i32) {
         let system = SystemA::new(TARGET, Gains::PAPER).unwrap();
-        assert_every_law_answers(&system, state(&system, kind, xi, k));
+        let at = state(&system, kind, xi, k);
+        assert_every_law_answers(&system, at);
+        // on either singular line, at an ordinary distance, System A is feasible: the
+        // answer must be a control, not merely not a NaN
+        if matches!(kind, Kind::OnTheLine | Kind::OnTheOppositeLine) && xi[0].abs() < 1e3 && (-30..10).contains(&k) {
+            prop_assert!(system.control(&at).is_ok(), "{:?} at {at:?}", system.control(&at));
+        }
     }
 
     #[test]

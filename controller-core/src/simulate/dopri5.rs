@@ -88,6 +88,11 @@ impl DormandPrince {
     }
 
     /// Simulates `closed_loop` from ξ0 for `horizon` seconds.
+    ///
+    /// # Panics
+    ///
+    /// If a tolerance is negative or not finite, both are zero, or a step bound is not
+    /// positive; or as [`Output`] and the horizon require.
     pub fn run<S: PolarSystem>(
         &self,
         closed_loop: &ClosedLoop<'_, S>,
@@ -95,6 +100,20 @@ impl DormandPrince {
         horizon: f64,
         output: Output,
     ) -> Trajectory {
+        let DormandPrince {
+            rtol,
+            atol,
+            initial_step,
+            max_step,
+        } = *self;
+        assert!(
+            rtol.is_finite() && atol.is_finite() && rtol >= 0.0 && atol >= 0.0 && rtol + atol > 0.0,
+            "tolerances must be finite, non-negative and not both zero: rtol {rtol}, atol {atol}"
+        );
+        assert!(
+            initial_step > 0.0 && max_step > 0.0,
+            "step bounds must be positive"
+        );
         let mut stepper = Stepper {
             method: *self,
             h: self.initial_step,
@@ -131,7 +150,10 @@ impl Stepper {
         for d in 0..3 {
             let error = h * (0..7).map(|j| E[j] * k[j][d]).sum::<f64>();
             let scale = self.method.atol + self.method.rtol * y[d].abs().max(next[d].abs());
-            sum += (error / scale).powi(2);
+            // a component that is exactly zero with atol = 0 has nothing to control
+            if scale > 0.0 || error != 0.0 {
+                sum += (error / scale).powi(2);
+            }
         }
         Ok((next, (sum / 3.0).sqrt()))
     }
@@ -152,8 +174,7 @@ impl Step for Stepper {
         loop {
             let h = self.h.min(self.method.max_step).min(h_max);
             match self.attempt(closed_loop, state, k1, held, h) {
-                // below the smallest step the error is accepted whatever it is
-                Ok((next, error)) if error <= 1.0 || h <= smallest => {
+                Ok((next, error)) if error <= 1.0 => {
                     let proposal = h * (0.9 * error.powf(-0.2)).clamp(0.2, 5.0);
                     // a step cut short to land on an output time keeps its longer proposal
                     self.h = if h < self.h {
@@ -163,7 +184,18 @@ impl Step for Stepper {
                     };
                     return Ok((next, h));
                 }
-                Ok((_, error)) => self.h = h * (0.9 * error.powf(-0.2)).clamp(0.2, 1.0),
+                // below the smallest step the error is accepted whatever it is (a blown-up
+                // state then stops the run at its next control)
+                Ok((next, _)) if h <= smallest => return Ok((next, h)),
+                // a non-finite estimate (an overflow in a stage) shrinks the step hard
+                Ok((_, error)) => {
+                    let factor = if error.is_finite() {
+                        (0.9 * error.powf(-0.2)).clamp(0.2, 1.0)
+                    } else {
+                        0.2
+                    };
+                    self.h = h * factor;
+                }
                 // a stage crossed into an infeasible state: retry shorter
                 Err(_) if h > smallest => self.h = 0.25 * h,
                 Err(error) => return Err(error),

@@ -25,6 +25,11 @@ pub(crate) trait Step {
 }
 
 /// Runs `closed_loop` from ξ0 to `horizon` with `stepper`.
+///
+/// # Panics
+///
+/// If `horizon` is negative or not finite, or an output interval is not positive and
+/// finite: such a run would never end.
 pub(crate) fn drive<S: PolarSystem>(
     closed_loop: &ClosedLoop<'_, S>,
     xi0: [f64; 3],
@@ -32,6 +37,16 @@ pub(crate) fn drive<S: PolarSystem>(
     output: Output,
     stepper: &mut impl Step,
 ) -> Trajectory {
+    assert!(
+        horizon.is_finite() && horizon >= 0.0,
+        "the horizon must be finite and non-negative, got {horizon}"
+    );
+    if let Output::Every(interval) = output {
+        assert!(
+            interval.is_finite() && interval > 0.0,
+            "the output interval must be positive, got {interval}"
+        );
+    }
     let mut run = Trajectory::default();
     let mut noise = closed_loop.noise.map(NoiseSource::new);
     let mut draw = || noise.as_mut().map_or([0.0; 3], NoiseSource::draw);
@@ -63,7 +78,8 @@ pub(crate) fn drive<S: PolarSystem>(
         ) {
             Ok((next, h)) => {
                 state = next;
-                on_grid = h >= target - t;
+                // a step equal to the remainder up to rounding lands on the output time
+                on_grid = h >= (target - t) * (1.0 - 1e-9);
                 t = if on_grid { target } else { t + h };
                 run.steps += 1;
             }

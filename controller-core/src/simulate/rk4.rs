@@ -16,6 +16,10 @@ pub struct Rk4 {
 
 impl Rk4 {
     /// Simulates `closed_loop` from ξ0 for `horizon` seconds.
+    ///
+    /// # Panics
+    ///
+    /// If `dt` is not positive and finite, or as [`Output`] and the horizon require.
     pub fn run<S: PolarSystem>(
         &self,
         closed_loop: &ClosedLoop<'_, S>,
@@ -23,6 +27,11 @@ impl Rk4 {
         horizon: f64,
         output: Output,
     ) -> Trajectory {
+        assert!(
+            self.dt.is_finite() && self.dt > 0.0,
+            "the RK4 step must be positive, got {}",
+            self.dt
+        );
         drive(closed_loop, xi0, horizon, output, &mut self.clone())
     }
 }

@@ -147,6 +147,7 @@ pub fn error_kind(error: &ControlError) -> &'static str {
         ControlError::BetaOutsideOmega { .. } => "beta_outside_omega",
         ControlError::AlphaOutsideDomain { .. } => "alpha_outside_domain",
         ControlError::InputGainVanishes { .. } => "input_gain_vanishes",
+        ControlError::G11Vanishes { .. } => "g11_vanishes",
         ControlError::GammaDbetaVanishes => "gamma_dbeta_vanishes",
         ControlError::NonFiniteControl { .. } => "non_finite_control",
     }
