@@ -141,3 +141,17 @@ fn several_mistakes_are_reported_at_once() {
     let lines: Vec<usize> = found.iter().map(|e| e.1).collect();
     assert_eq!(lines, [5, 6, 7]);
 }
+
+#[test]
+fn an_angle_named_like_a_target_is_rejected() {
+    let source = with(
+        "gamma: |alpha, beta| tan(beta) - tan(alpha)",
+        "gamma: |xi1_d, beta| tan(beta) - tan(xi1_d)",
+    );
+    assert_error(
+        &source,
+        "the angle `xi1_d` has the name of a state's target",
+        6,
+        "xi1_d",
+    );
+}

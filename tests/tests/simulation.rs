@@ -219,3 +219,19 @@ fn the_output_grid_and_the_steps_are_both_recorded_on_request() {
     let adaptive = DormandPrince::new(1e-8, 1e-10).run(&closed_loop, XI0_1, 1.0, Output::Steps);
     assert_eq!(adaptive.samples.len(), adaptive.steps + 1);
 }
+
+#[test]
+fn steps_at_the_largest_size_still_land_on_every_output_time() {
+    // with a loose tolerance every step is max_step = 0.1, and the grid is every 0.1 s:
+    // t + h lands on each output time only up to rounding
+    let a = SystemA::new(TARGET, Gains::PAPER).unwrap();
+    let run =
+        DormandPrince::new(1e-2, 1e-2).run(&ClosedLoop::new(&a), XI0_1, 5.0, Output::Every(0.1));
+    assert!(run.stopped.is_none());
+    assert_eq!(
+        run.samples.len(),
+        51,
+        "{:?}",
+        run.samples.iter().map(|s| s.t).collect::<Vec<_>>()
+    );
+}
