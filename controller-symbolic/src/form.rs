@@ -70,9 +70,9 @@ pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId, reciprocal_t
         Node::Const(c) if c.value() < 0.0 => Form::Neg(Box::new(Form::Number(-c.value()))),
         Node::Const(c) => Form::Number(c.value()),
         Node::Var(_) => Form::Ref(id),
-        Node::Add(terms) => lower_sum(arena, schedule, terms),
-        Node::Mul(factors) => {
-            let (coefficient, rest) = split_coefficient(arena, factors);
+        Node::Add(_) => lower_sum(arena, schedule, schedule.operands(arena, id)),
+        Node::Mul(_) => {
+            let (coefficient, rest) = split_coefficient(arena, schedule.operands(arena, id));
             let product = lower_product(arena, schedule, coefficient.abs(), rest);
             if coefficient < 0.0 {
                 Form::Neg(Box::new(product))
@@ -80,7 +80,10 @@ pub(crate) fn lower(arena: &Arena, schedule: &Schedule, id: ExprId, reciprocal_t
                 product
             }
         }
-        &Node::Pow(base, n) => power(base, n),
+        Node::Pow(..) => {
+            let (base, n) = schedule.power(arena, id);
+            power(base, n)
+        }
         &Node::Call(f, a) if reciprocal_trig => lower_call(f, a),
         &Node::Call(f, a) => Form::Call(f.name(), vec![Form::Ref(a)]),
         Node::Call2(f, [a, b]) => Form::Call(f.name(), vec![Form::Ref(*a), Form::Ref(*b)]),
@@ -108,8 +111,8 @@ fn signed_term(arena: &Arena, schedule: &Schedule, term: ExprId) -> (bool, Form)
     }
     match arena.node(term) {
         Node::Const(c) if c.value() < 0.0 => (true, Form::Number(-c.value())),
-        Node::Mul(factors) => {
-            let (coefficient, rest) = split_coefficient(arena, factors);
+        Node::Mul(_) => {
+            let (coefficient, rest) = split_coefficient(arena, schedule.operands(arena, term));
             if coefficient < 0.0 {
                 (true, lower_product(arena, schedule, -coefficient, rest))
             } else {
@@ -136,11 +139,14 @@ fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId])
     }
     for &factor in factors {
         match *arena.node(factor) {
-            Node::Pow(base, n) if n < 0 && !schedule.is_opaque(factor) => {
-                denominator.push(positive_power(base, n.unsigned_abs()));
-            }
-            Node::Pow(base, n) if !schedule.is_opaque(factor) => {
-                numerator.push(positive_power(base, n.unsigned_abs()));
+            Node::Pow(..) if !schedule.is_opaque(factor) => {
+                let (base, n) = schedule.power(arena, factor);
+                let written = positive_power(base, n.unsigned_abs());
+                if n < 0 {
+                    denominator.push(written);
+                } else {
+                    numerator.push(written);
+                }
             }
             _ => numerator.push(Form::Ref(factor)),
         }

@@ -257,3 +257,72 @@ fn a_select_is_bound_and_emitted_as_an_if() {
         assert!((value - expected).abs() < 1e-15, "{value} vs {expected}");
     }
 }
+
+#[test]
+fn sums_and_products_reuse_smaller_ones_and_keep_their_value() {
+    let mut arena = Arena::new();
+    let (x, y, z) = (arena.var("x"), arena.var("y"), arena.var("z"));
+    let one = arena.constant(1.0);
+    let sin = arena.call(Func::Sin, x);
+    // x + y is a group; 1 + x + y carries a constant, so it must not stand for x + y
+    let small = arena.add(x, y);
+    let with_constant = arena.sum([one, x, y]);
+    let large = arena.sum([x, y, z, sin]);
+    let xy = arena.mul(x, y);
+    let three_xy = arena.scale(3.0, xy);
+    let big_product = arena.product([x, y, z]);
+    let five = arena.constant(5.0);
+    let scaled_product = arena.product([five, x, y, sin]);
+    let atan_small = arena.call(Func::Atan, small);
+    let roots = [
+        large,
+        with_constant,
+        atan_small,
+        three_xy,
+        big_product,
+        scaled_product,
+    ];
+    let emitted = emit(&arena, &roots, &MathPath(quote!(f64)));
+    let text = code(&emitted);
+    assert_eq!(
+        text.matches("x + y").count(),
+        1,
+        "x + y written once: {text}"
+    );
+    for point in [[0.3, 0.4, -1.2], [1.5, -0.2, 2.0]] {
+        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
+        let via_code = evaluate_emitted(&emitted, &["x", "y", "z"], &point);
+        for (a, b) in direct.iter().zip(&via_code) {
+            assert!(
+                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
+                "{a} vs {b}: {text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn powers_reuse_an_earlier_power_of_the_same_base() {
+    let mut arena = Arena::new();
+    let x = arena.var("x");
+    let one = arena.constant(1.0);
+    let sum = arena.add(x, one);
+    let square = arena.pow(sum, 2);
+    let fourth = arena.pow(sum, 4);
+    let inverse_square = arena.pow(sum, -2);
+    let roots = [square, fourth, inverse_square];
+    let emitted = emit(&arena, &roots, &MathPath(quote!(f64)));
+    let text = code(&emitted);
+    assert!(!text.contains("powi"), "x⁴ is (x²)²: {text}");
+    assert_eq!(emitted.count.mul, 2, "{text}");
+    for point in [[0.3], [-2.5]] {
+        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
+        let via_code = evaluate_emitted(&emitted, &["x"], &point);
+        for (a, b) in direct.iter().zip(&via_code) {
+            assert!(
+                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
+                "{a} vs {b}: {text}"
+            );
+        }
+    }
+}

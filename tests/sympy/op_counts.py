@@ -5,7 +5,7 @@
 Builds System A's and B's law (31), (27) the way controller-codegen derives it: gamma and
 its partials in the angle symbols, then alpha = atan2(x3, x2), beta = atan2(g23, g22),
 beta0 = atan2 at the target, cos^m(beta - alpha) as the symbol C (m is a run-time gain),
-and s/gamma guarded by the same series as a Piecewise. Prints count_ops of cse's output.
+and s/gamma guarded by the same series and the same two conditions as a Piecewise. Prints count_ops of cse's output.
 """
 import sympy as sp
 
@@ -27,7 +27,9 @@ def law(g2, gamma_of):
     s = sp.sin(b - a)
     sigma = sp.sign(sp.cos(b - a))
     series = sigma / (gb - sigma * gbb * s / 2 + (gbbb + gb) * s**2 / 6)
-    ratio = sp.Piecewise((s / gamma, sp.Abs(s) > GUARD), (series, True))
+    ratio = sp.Piecewise(
+        (s / gamma, sp.Abs(s) > GUARD), (s / gamma, sp.Abs(gamma) > 2 * GUARD * sp.Abs(gb)), (series, True)
+    )
     _, d22, d23 = g2(d1)
     beta0 = sp.atan2(d23, d22)
     gamma0, gamma0a = gamma.subs(b, beta0), ga.subs(b, beta0)
