@@ -182,7 +182,8 @@ fn rho_alpha(x: &[f64; 3]) -> f64 {
     crate::math::sqrt(x[1] * x[1] + x[2] * x[2])
 }
 
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+/// `a + b`.
+pub(crate) fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 

@@ -3,7 +3,7 @@
 
 use crate::control::Control;
 use crate::error::ControlError;
-use crate::simulate::closed_loop::Held;
+use crate::simulate::closed_loop::{add, Held};
 use crate::simulate::noise::NoiseSource;
 use crate::simulate::{ClosedLoop, Output, SimulationError, Trajectory};
 use crate::system::PolarSystem;
@@ -118,10 +118,6 @@ fn grid_time(index: u64, interval: f64) -> f64 {
     } else {
         index as f64 * interval
     }
-}
-
-fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
 
 /// `a + h b`.
