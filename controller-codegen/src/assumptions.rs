@@ -46,8 +46,8 @@ pub(crate) fn test_module(name: &Ident, check_region: CheckRegion) -> TokenStrea
             #[test]
             fn #test() {
                 match #check::#test(#arguments) {
-                    Ok(report) => println!("{report}"),
-                    Err(violation) => panic!("{violation}"),
+                    ::core::result::Result::Ok(report) => std::println!("{report}"),
+                    ::core::result::Result::Err(violation) => std::panic!("{violation}"),
                 }
             }
         }
@@ -56,6 +56,9 @@ pub(crate) fn test_module(name: &Ident, check_region: CheckRegion) -> TokenStrea
         /// The paper's assumptions, checked numerically on the declared `check` region.
         #[cfg(test)]
         mod #module {
+            // the tests run on the host, with std, even for a no-std crate
+            extern crate std;
+
             const REGION: #check::Region = #check::Region::new([#(#ranges),*]);
 
             fn system() -> super::#name {

@@ -32,6 +32,7 @@ mod gains;
 pub mod hybrid;
 pub mod linear;
 pub mod math;
+#[cfg(feature = "std")]
 pub mod simulate;
 mod system;
 
