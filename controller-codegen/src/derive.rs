@@ -1,7 +1,9 @@
 //! Derivation: from g1, g2 and γ to the polar coordinates, h1, h2, the partials of γ and
 //! the control law (27), (31), all in closed form.
 
-use controller_symbolic::{ExprId, Func, Func2, Symbol};
+use controller_symbolic::{common_operands, ExprId, Func, Func2, Symbol};
+
+use crate::constants::controller_constants;
 
 use crate::lower::System;
 
@@ -23,16 +25,26 @@ pub(crate) struct Law {
     pub(crate) from_error: Measured,
     /// The error variables x1, x2, x3 of `from_error`.
     pub(crate) error_vars: [ExprId; 3],
+    /// What both compute from the target and the gains alone: computed once, by `new`.
+    pub(crate) constants: Vec<ExprId>,
 }
 
 /// The roots a control method computes: first the polar coordinates and the vectors
 /// the feasibility checks need, then the law.
-#[derive(Clone, Copy)]
 pub(crate) struct Measured {
     /// ρα, ρβ, cos(β − α), x2, x3, g22, g23.
     pub(crate) polar: [ExprId; 7],
     /// u1, u2, h1 g11, ∂γ/∂β.
     pub(crate) law: [ExprId; 4],
+    /// Sums and products of operands that several of its sums (products) share.
+    pub(crate) groups: Vec<ExprId>,
+}
+
+impl Measured {
+    /// Every root: the polar stage, then the law.
+    pub(crate) fn roots(&self) -> Vec<ExprId> {
+        self.polar.iter().chain(&self.law).copied().collect()
+    }
 }
 
 /// The quantities the law is built from.
@@ -114,7 +126,7 @@ pub(crate) fn derive(mut system: System) -> Law {
         sin_over_gamma,
     };
     let control = control_law(&mut system, &parts);
-    let from_state = Measured {
+    let mut from_state = Measured {
         polar: [
             parts.rho_alpha,
             parts.rho_beta,
@@ -130,8 +142,10 @@ pub(crate) fn derive(mut system: System) -> Law {
             control.h1_g11,
             control.gamma_dbeta_at_state,
         ],
+        groups: Vec::new(),
     };
-    let (error_vars, from_error) = in_error(&mut system, from_state);
+    let (error_vars, mut from_error) = in_error(&mut system, &from_state);
+    let constants = shared_parts(&mut system, &parts, [&mut from_state, &mut from_error]);
     Law {
         system,
         parts,
@@ -139,12 +153,31 @@ pub(crate) fn derive(mut system: System) -> Law {
         from_state,
         from_error,
         error_vars,
+        constants,
     }
+}
+
+/// The controller constants of both methods, and the groups of operands each method's
+/// sums and products share (with the constants available).
+fn shared_parts(system: &mut System, parts: &Parts, methods: [&mut Measured; 2]) -> Vec<ExprId> {
+    let parameters: Vec<ExprId> = system
+        .target
+        .iter()
+        .chain(&[parts.k1, parts.k2, parts.c])
+        .copied()
+        .collect();
+    let roots: Vec<ExprId> = methods.iter().flat_map(|method| method.roots()).collect();
+    let a = &mut system.arena;
+    let constants = controller_constants(a, &roots, |var| parameters.contains(&var));
+    for method in methods {
+        method.groups = common_operands(a, &method.roots(), &constants);
+    }
+    constants
 }
 
 /// The roots of `from_state` with ξ = x + ξd, in new variables x (named so that no
 /// declaration can use the names).
-fn in_error(system: &mut System, from_state: Measured) -> ([ExprId; 3], Measured) {
+fn in_error(system: &mut System, from_state: &Measured) -> ([ExprId; 3], Measured) {
     let a = &mut system.arena;
     let error_vars = ["x₁", "x₂", "x₃"].map(|name| a.var(name));
     let pairs: Vec<(Symbol, ExprId)> = (0..3)
@@ -155,7 +188,8 @@ fn in_error(system: &mut System, from_state: Measured) -> ([ExprId; 3], Measured
         .collect();
     let polar = from_state.polar.map(|root| a.substitute_all(root, &pairs));
     let law = from_state.law.map(|root| a.substitute_all(root, &pairs));
-    (error_vars, Measured { polar, law })
+    let groups = Vec::new();
+    (error_vars, Measured { polar, law, groups })
 }
 
 /// `[ρα, α, ρβ, β, cos(β − α), β0]` from the error x: ρα = ‖x*‖, α = arg x*,

@@ -1,7 +1,7 @@
 //! Emission: the derived law as a struct, its constructor, its methods and an
 //! implementation of `controller_core::PolarSystem`.
 
-use controller_symbolic::{Arena, Emitter, ExprId, MathPath};
+use controller_symbolic::{Emitter, ExprId, MathPath};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -26,6 +26,7 @@ pub(crate) fn items(
     let control_from_state = control(law, Measured::State);
     let control_from_error = control(law, Measured::Error);
     let accessors = accessors(law);
+    let constant_count = law.constants.len();
     let (lo, hi) = law.system.omega;
     let (lo_cos, lo_sin, hi_cos, hi_sin) = (lo.cos(), lo.sin(), hi.cos(), hi.sin());
     let wide = hi - lo > std::f64::consts::PI;
@@ -43,6 +44,8 @@ pub(crate) fn items(
             target: [f64; 3],
             gains: ::controller_core::Gains,
             beta0: f64,
+            /// What the law computes from the target and the gains alone.
+            constants: [f64; #constant_count],
         }
 
         // the constants are the declaration's, evaluated: a bound of π/2 is written out
@@ -103,19 +106,31 @@ type Input = (ExprId, Ident, Option<TokenStream>);
 struct Inputs(Vec<Input>);
 
 impl Inputs {
-    /// `let` bindings for the inputs the `roots` use (so no binding goes unused), each
-    /// defined in `emitter`.
-    fn bind(&self, arena: &Arena, emitter: &mut Emitter<'_>, roots: &[ExprId]) -> TokenStream {
-        let reachable = arena.reachable(roots);
-        let mut lets = TokenStream::new();
-        for (var, name, value) in &self.0 {
+    /// Defines every input in `emitter`, by its local name.
+    fn define(&self, emitter: &mut Emitter<'_>) {
+        for (var, name, _) in &self.0 {
             emitter.define(*var, quote!(#name));
-            if let (Some(value), Ok(_)) = (value, reachable.binary_search(var)) {
-                lets.extend(quote!(let #name: f64 = #value;));
-            }
         }
-        lets
     }
+
+    /// `let` bindings for the inputs the code `emitter` wrote uses (so no binding goes
+    /// unused).
+    fn lets(&self, emitter: &Emitter<'_>) -> TokenStream {
+        let used = self.0.iter().filter(|(var, ..)| emitter.is_used(*var));
+        let lets = used.filter_map(|(_, name, value)| {
+            value.as_ref().map(|value| quote!(let #name: f64 = #value;))
+        });
+        lets.collect()
+    }
+}
+
+/// Defines the controller constants of `law` in `emitter`, read from `self`, and lets it
+/// write sums and products with them.
+pub(crate) fn define_constants(law: &Law, emitter: &mut Emitter<'_>) {
+    for (i, &constant) in law.constants.iter().enumerate() {
+        emitter.define(constant, quote!(self.constants[#i]));
+    }
+    emitter.share(&law.constants);
 }
 
 /// The three components `vars`, named `<prefix>_<i>`, read from `source[i]`.
@@ -155,22 +170,33 @@ fn body(
     let math = MathPath::default();
     let arena = &law.system.arena;
     let mut emitter = Emitter::new(arena, &math);
-    let lets = inputs.bind(arena, &mut emitter, roots);
+    inputs.define(&mut emitter);
     let emitted = emitter.emit(roots);
+    let lets = inputs.lets(&emitter);
     let bindings = &emitted.bindings;
     let value = wrap(emitted.outputs);
     quote!(#lets #(#bindings)* #value)
 }
 
-/// `new(target, gains)`: validates the gains and the target, computes β0 = arg g*2(ξd)
-/// and checks β0 ∈ Ω.
+/// `new(target, gains)`: validates the gains and the target, computes β0 = arg g*2(ξd),
+/// checks β0 ∈ Ω, and computes the controller constants.
 fn constructor(law: &Law) -> TokenStream {
-    let target = local("target");
-    let inputs = Inputs(components(law.system.target, "target", &quote!(#target)));
-    let beta0 = body(law, &inputs, &[law.parts.beta0_at_target], |mut out| {
-        out.remove(0)
+    let [target, gains, index, value, beta0_local, constants] =
+        ["target", "gains", "index", "value", "beta0", "constants"].map(local);
+    let mut inputs = components(law.system.target, "target", &quote!(#target));
+    let parts = &law.parts;
+    for (var, name) in [(parts.k1, "k1"), (parts.k2, "k2"), (parts.c, "c")] {
+        let field = Ident::new(name, Span::call_site());
+        inputs.push((var, local(name), Some(quote!(#gains.#field))));
+    }
+    let roots: Vec<ExprId> = core::iter::once(parts.beta0_at_target)
+        .chain(law.constants.iter().copied())
+        .collect();
+    let values = body(law, &Inputs(inputs), &roots, |out| {
+        let (beta0, constants) = out.split_first().expect("β0 first");
+        quote!((#beta0, [#(#constants),*]))
     });
-    let [gains, index, value, beta0_local] = ["gains", "index", "value", "beta0"].map(local);
+    let count = law.constants.len();
     quote! {
         /// A controller driving the system to `target` (ξd) with `gains`.
         ///
@@ -189,13 +215,13 @@ fn constructor(law: &Law) -> TokenStream {
                     );
                 }
             }
-            let #beta0_local: f64 = { #beta0 };
+            let (#beta0_local, #constants): (f64, [f64; #count]) = { #values };
             if !Self::OMEGA.contains(#beta0_local) {
                 return ::core::result::Result::Err(
                     ::controller_core::ConfigError::Beta0OutsideOmega { beta0: #beta0_local, omega: Self::OMEGA },
                 );
             }
-            ::core::result::Result::Ok(Self { target: #target, gains: #gains, beta0: #beta0_local })
+            ::core::result::Result::Ok(Self { target: #target, gains: #gains, beta0: #beta0_local, constants: #constants })
         }
     }
 }
@@ -238,13 +264,15 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
     // the angles themselves are needed only to report an infeasible state: Ω and Ω′ are
     // tested on the vectors x* and g*2, without an atan2
     let roots = match measured {
-        Measured::State => law.from_state,
-        Measured::Error => law.from_error,
+        Measured::State => &law.from_state,
+        Measured::Error => &law.from_error,
     };
     let (stage1, stage2) = (roots.polar, roots.law);
-    let all: Vec<ExprId> = stage1.iter().chain(&stage2).copied().collect();
-    let lets = control_inputs(law, measured, &xi).bind(arena, &mut emitter, &all);
-    let polar = emitter.emit(&stage1);
+    let inputs = control_inputs(law, measured, &xi);
+    inputs.define(&mut emitter);
+    define_constants(law, &mut emitter);
+    emitter.share(&roots.groups);
+    let polar = emitter.emit_before(&stage1, &stage2);
     let names = [
         "rho_alpha",
         "rho_beta",
@@ -262,6 +290,7 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
     let cos_m = local("cos_m");
     emitter.define(parts.cos_m, quote!(#cos_m));
     let law_code = emitter.emit(&stage2);
+    let lets = inputs.lets(&emitter);
     let (polar_bindings, polar_values) = (&polar.bindings, &polar.outputs);
     let (law_bindings, law_values) = (&law_code.bindings, &law_code.outputs);
     let law_names = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);

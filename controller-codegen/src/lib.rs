@@ -9,6 +9,7 @@
 
 mod assumptions;
 pub mod ast;
+mod constants;
 mod derive;
 mod docs;
 mod errors;

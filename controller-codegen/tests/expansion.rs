@@ -34,6 +34,11 @@ fn system_a_expansion() {
 }
 
 #[test]
+fn system_b_expansion() {
+    insta::assert_snapshot!("system_b", prettyplease::unparse(&expand("SystemB")));
+}
+
+#[test]
 fn system_b_expansion_parses_and_has_no_errors() {
     let file = expand("SystemB");
     let text = file.to_token_stream().to_string();
@@ -45,18 +50,19 @@ fn system_b_expansion_parses_and_has_no_errors() {
 }
 
 #[test]
-fn operation_counts_are_documented() {
-    // the rustdoc of each generated struct states the operation count of its law
-    for name in ["SystemA", "SystemB"] {
+fn operation_counts_are_documented_and_no_larger_than_sympys() {
+    // SymPy 1.14's cse() + count_ops of the same laws: `python3 tests/sympy/op_counts.py`
+    for (name, sympy) in [("SystemA", 70), ("SystemB", 87)] {
         let text = expand(name).to_token_stream().to_string();
         let line = text
             .split("computes u1 and u2 from ξ in ")
             .nth(1)
             .expect("the count in the docs");
-        let count = &line[..line.find(')').unwrap() + 1];
-        println!("{name}: {count}");
-        let total: usize = count.split_whitespace().next().unwrap().parse().unwrap();
-        // SymPy's cse() of the same laws counts 64 (A) and 83 (B); see docs/performance.md
-        assert!(total < 120, "{name}: {count}");
+        let total =
+            |part: &str| -> usize { part.split_whitespace().next().unwrap().parse().unwrap() };
+        let per_call = total(line);
+        let once = total(line.split("after ").nth(1).expect("the count of `new`"));
+        println!("{name}: {per_call} ops per call + {once} once, SymPy {sympy}");
+        assert!(per_call + once <= sympy, "{name}: {line}");
     }
 }

@@ -102,6 +102,7 @@ pub fn emit(arena: &Arena, roots: &[ExprId], math: &MathPath) -> Emitted {
 pub struct Emitter<'a> {
     arena: &'a Arena,
     target: Tokens<'a>,
+    groups: Vec<ExprId>,
     bound: usize,
 }
 
@@ -111,12 +112,28 @@ impl<'a> Emitter<'a> {
         let target = Tokens {
             math,
             names: vec![None; arena.len()],
+            used: vec![false; arena.len()],
         };
         Emitter {
             arena,
             target,
+            groups: Vec::new(),
             bound: 0,
         }
+    }
+
+    /// Whether the code emitted so far writes the name [`define`](Self::define) gave `id`
+    /// (or a binding of an earlier stage): an input bound only where this holds is never
+    /// an unused variable.
+    pub fn is_used(&self, id: ExprId) -> bool {
+        self.target.used[id.index()]
+    }
+
+    /// Lets later stages write a sum (product) with one of `groups`, sums (products) of
+    /// some of its operands, in their place: a group shared by several sums is computed
+    /// once. [`common_operands`](crate::common_operands) finds such groups.
+    pub fn share(&mut self, groups: &[ExprId]) {
+        self.groups.extend_from_slice(groups);
     }
 
     /// Makes `id` available as `tokens`: later stages write `tokens` for it.
@@ -127,8 +144,21 @@ impl<'a> Emitter<'a> {
     /// The next stage: bindings for the shared nodes of `roots` not yet available, and
     /// an expression for each root.
     pub fn emit(&mut self, roots: &[ExprId]) -> Emitted {
+        self.emit_before(roots, &[])
+    }
+
+    /// [`emit`](Self::emit) for a stage followed by one computing `later`: a node both
+    /// use is bound in this stage, and the later one writes its name.
+    pub fn emit_before(&mut self, roots: &[ExprId], later: &[ExprId]) -> Emitted {
         let known: Vec<bool> = self.target.names.iter().map(Option::is_some).collect();
-        let schedule = Schedule::with_known(self.arena, roots, Binding::Shared, &known);
+        let schedule = Schedule::with_known(
+            self.arena,
+            roots,
+            Binding::Shared,
+            &known,
+            &self.groups,
+            later,
+        );
         let mut walker = Walker {
             arena: self.arena,
             schedule: &schedule,
@@ -159,6 +189,8 @@ impl<'a> Emitter<'a> {
 struct Tokens<'a> {
     math: &'a MathPath,
     names: Vec<Option<TokenStream>>,
+    /// Which names were written.
+    used: Vec<bool>,
 }
 
 impl Target for &mut Tokens<'_> {
@@ -166,6 +198,7 @@ impl Target for &mut Tokens<'_> {
 
     fn named(&mut self, arena: &Arena, id: ExprId) -> TokenStream {
         if let Some(name) = &self.names[id.index()] {
+            self.used[id.index()] = true;
             return name.clone();
         }
         match arena.node(id) {

@@ -10,6 +10,7 @@
 //! - [`Tape`] and [`Arena::eval`]: an `f64` interpreter;
 //! - [`emit()`]: straight-line Rust as a `proc_macro2::TokenStream`, every shared node bound
 //!   once with `let`, math calls through a caller-chosen path;
+//! - [`common_operands`]: sub-sums and sub-products shared by several sums (products);
 //! - [`Arena::print`]: a readable printer, and [`OpCount`]: the operation count of emitted code;
 //! - [`parse_expr`]: expressions from `syn::Expr`, errors spanned at the offending token.
 //!
@@ -30,6 +31,7 @@
 
 mod arena;
 mod build;
+mod common;
 mod count;
 mod diff;
 pub mod emit;
@@ -45,6 +47,7 @@ mod schedule;
 mod subst;
 
 pub use arena::Arena;
+pub use common::common_operands;
 pub use count::OpCount;
 pub use emit::{emit, Emitted, Emitter, MathPath};
 pub use eval::Tape;

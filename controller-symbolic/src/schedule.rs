@@ -28,26 +28,52 @@ pub(crate) struct Schedule {
 
 impl Schedule {
     pub(crate) fn new(arena: &Arena, roots: &[ExprId], binding: Binding) -> Self {
-        Self::with_known(arena, roots, binding, &[])
+        Self::with_known(arena, roots, binding, &[], &[], &[])
     }
 
     /// A schedule in which the nodes flagged in `known` (indexed by id) are already
-    /// available by name: they and what lies below them are not written again.
+    /// available by name: they and what lies below them are not written again. A sum
+    /// (product) may be written with one of `groups`, sums and products of some of its
+    /// operands, in their place; a group is computed where it is used. Uses by `later`
+    /// roots, written by a later schedule, count: what both use is bound here.
     pub(crate) fn with_known(
         arena: &Arena,
         roots: &[ExprId],
         binding: Binding,
         known: &[bool],
+        groups: &[ExprId],
+        later: &[ExprId],
     ) -> Self {
         let is_known = |id: ExprId| known.get(id.index()).copied().unwrap_or(false);
-        let order = arena.reachable_until(roots, is_known);
-        let size = order.last().map_or(0, |id| id.index() + 1);
+        let all: Vec<ExprId> = roots.iter().chain(later).copied().collect();
+        let mut order = arena.reachable_until(&all, is_known);
+        let size = order
+            .iter()
+            .chain(groups)
+            .map(|id| id.index() + 1)
+            .max()
+            .unwrap_or(0);
         let known: Vec<bool> = (0..size).map(|i| is_known(ExprId(i as u32))).collect();
         let mut bound = vec![false; size];
         let mut regrouped = HashMap::new();
         if binding == Binding::Shared {
-            regrouped = regroup(arena, &order, &known);
-            let uses = count_uses(arena, &order, roots, &known, &regrouped);
+            let in_order = |id: &ExprId| order.binary_search(id).is_ok();
+            let usable: Vec<ExprId> = groups
+                .iter()
+                .copied()
+                .filter(|&group| {
+                    known[group.index()] || arena.node(group).children().iter().all(in_order)
+                })
+                .collect();
+            regrouped = regroup(arena, &order, &known, &usable);
+            let uses = count_uses(
+                arena,
+                &written_order(arena, &all, &known, &regrouped),
+                &all,
+                &known,
+                &regrouped,
+            );
+            order = written_order(arena, roots, &known, &regrouped);
             for &id in order.iter().filter(|id| !known[id.index()]) {
                 let node = arena.node(id);
                 bound[id.index()] =
@@ -110,7 +136,7 @@ fn count_uses(
     known: &[bool],
     regrouped: &HashMap<ExprId, Vec<ExprId>>,
 ) -> Vec<u32> {
-    let mut uses = vec![0u32; order.last().map_or(0, |id| id.index() + 1)];
+    let mut uses = vec![0u32; known.len()];
     for &root in roots {
         uses[root.index()] += 1;
     }
@@ -130,24 +156,33 @@ fn count_uses(
     uses
 }
 
-/// For each sum (product) of `order`, the largest earlier sums (products) of `order`
-/// whose operands are all among its own, taken greedily: `a + b + c` is written `t + c`
-/// when `t = a + b` is computed anyway. A group has no constant operand (it would bring
-/// its constant along); the regrouped node keeps its own.
-fn regroup(arena: &Arena, order: &[ExprId], known: &[bool]) -> HashMap<ExprId, Vec<ExprId>> {
-    let groups: Vec<(ExprId, &[ExprId])> = order
-        .iter()
-        .filter_map(|&id| match arena.node(id) {
-            Node::Add(operands) | Node::Mul(operands)
-                if arena.as_constant(operands[0]).is_none() =>
-            {
-                Some((id, &operands[..]))
-            }
-            _ => None,
-        })
-        .collect();
+/// For each sum (product) of `order`, the groups that stand for some of its operands,
+/// taken greedily: the largest first, of two as large the known one. A group is
+/// an earlier sum (product) of `order` whose operands are all among its own — `a + b + c`
+/// is written `t + c` when `t = a + b` is computed anyway — or one of `extra`. A group
+/// with a constant fits only a node with the same constant, which it then carries.
+fn regroup(
+    arena: &Arena,
+    order: &[ExprId],
+    known: &[bool],
+    extra: &[ExprId],
+) -> HashMap<ExprId, Vec<ExprId>> {
+    let candidate = |&id: &ExprId| match arena.node(id) {
+        Node::Add(operands) | Node::Mul(operands) => Some((id, &operands[..])),
+        _ => None,
+    };
+    let groups: Vec<(ExprId, &[ExprId])> = order.iter().filter_map(candidate).collect();
+    let extra: Vec<(ExprId, &[ExprId])> = extra.iter().filter_map(candidate).collect();
     let mut regrouped = HashMap::new();
-    for &id in order.iter().filter(|id| !known[id.index()]) {
+    let unknown_extra = extra
+        .iter()
+        .map(|(id, _)| id)
+        .filter(|id| !known[id.index()] && order.binary_search(id).is_err());
+    for &id in order
+        .iter()
+        .filter(|id| !known[id.index()])
+        .chain(unknown_extra)
+    {
         if let Some(power) = earlier_power(arena, order, id) {
             regrouped.insert(id, vec![power]);
             continue;
@@ -156,30 +191,71 @@ fn regroup(arena: &Arena, order: &[ExprId], known: &[bool]) -> HashMap<ExprId, V
             continue;
         };
         let kind = core::mem::discriminant(arena.node(id));
-        let (constant, mut rest) = match arena.as_constant(operands[0]) {
-            Some(_) => (Some(operands[0]), operands[1..].to_vec()),
-            None => (None, operands.to_vec()),
-        };
+        let mut rest = operands.to_vec();
         let mut taken = Vec::new();
-        while let Some(&(group, members)) = groups
-            .iter()
-            .filter(|(other, members)| {
-                // an earlier node, so that id order stays an order of dependence
-                *other < id
-                    && core::mem::discriminant(arena.node(*other)) == kind
+        // an earlier node of `order`, so that id order stays an order of dependence
+        let earlier = groups.iter().filter(|(other, _)| *other < id);
+        loop {
+            let fits = |&&(other, members): &&(ExprId, &[ExprId])| {
+                other != id
+                    && core::mem::discriminant(arena.node(other)) == kind
                     && members.len() < operands.len()
                     && members.iter().all(|m| rest.contains(m))
-            })
-            .max_by_key(|(_, members)| members.len())
-        {
+            };
+            let Some(&(group, members)) = extra
+                .iter()
+                .chain(earlier.clone())
+                .filter(fits)
+                .max_by_key(|(other, members)| (members.len(), known[other.index()]))
+            else {
+                break;
+            };
             rest.retain(|operand| !members.contains(operand));
             taken.push(group);
         }
         if !taken.is_empty() {
-            regrouped.insert(id, constant.into_iter().chain(taken).chain(rest).collect());
+            // a constant left over stays first
+            let (constant, others): (Vec<ExprId>, Vec<ExprId>) = rest
+                .into_iter()
+                .partition(|&operand| arena.as_constant(operand).is_some());
+            regrouped.insert(
+                id,
+                constant.into_iter().chain(taken).chain(others).collect(),
+            );
         }
     }
     regrouped
+}
+
+/// The nodes `roots` are written with, through their regroupings, each after the nodes
+/// it is written with (a group may be a newer node than the sums that use it).
+fn written_order(
+    arena: &Arena,
+    roots: &[ExprId],
+    known: &[bool],
+    regrouped: &HashMap<ExprId, Vec<ExprId>>,
+) -> Vec<ExprId> {
+    let mut order = Vec::new();
+    let mut seen = vec![false; known.len()];
+    // depth-first, children before parents, without recursion
+    let mut stack: Vec<(ExprId, bool)> = roots.iter().rev().map(|&id| (id, false)).collect();
+    while let Some((id, expanded)) = stack.pop() {
+        if expanded {
+            order.push(id);
+            continue;
+        }
+        if core::mem::replace(&mut seen[id.index()], true) {
+            continue;
+        }
+        stack.push((id, true));
+        if !known[id.index()] {
+            let operands = regrouped
+                .get(&id)
+                .map_or_else(|| arena.node(id).children(), Vec::as_slice);
+            stack.extend(operands.iter().rev().map(|&child| (child, false)));
+        }
+    }
+    order
 }
 
 /// The earlier power `b^m` of `order` that `id = bⁿ` is a power of (m divides n, |m| > 1),

@@ -326,3 +326,71 @@ fn powers_reuse_an_earlier_power_of_the_same_base() {
         }
     }
 }
+
+#[test]
+fn common_operands_are_computed_once_and_keep_their_value() {
+    let mut arena = Arena::new();
+    let [a, b, c, d, e] = ["a", "b", "c", "d", "e"].map(|name| arena.var(name));
+    let sin = arena.call(Func::Sin, e);
+    let two = arena.constant(2.0);
+    // a·b·c is shared by three products (one with a constant), a·b by one more; a + b + d
+    // by two sums
+    let roots = [
+        arena.product([a, b, c, d]),
+        arena.product([two, a, b, c, sin]),
+        arena.product([a, b, c, e]),
+        arena.product([a, b, sin]),
+        arena.sum([a, b, d, sin]),
+        arena.sum([a, b, d, c]),
+    ];
+    let plain = controller_symbolic::OpCount::of(&arena, &roots);
+    let groups = controller_symbolic::common_operands(&mut arena, &roots, &[]);
+    assert!(groups.contains(&arena.product([a, b])), "{groups:?}");
+    assert!(groups.contains(&arena.sum([a, b, d])), "{groups:?}");
+    let math = MathPath(quote!(f64));
+    let mut emitter = controller_symbolic::Emitter::new(&arena, &math);
+    emitter.share(&groups);
+    let emitted = emitter.emit(&roots);
+    let text = code(&emitted);
+    assert_eq!(text.matches("a * b").count(), 1, "{text}");
+    // by hand: t0 = a·b, t1 = t0·c, then t1·d, 2·t1·sin, t1·e, t0·sin: 7 mul; t3 =
+    // a + b + d, then t3 + sin, t3 + c: 4 add; sin
+    assert_eq!(
+        (emitted.count.mul, emitted.count.add, emitted.count.calls),
+        (7, 4, 1),
+        "{text}"
+    );
+    assert!(
+        emitted.count.total() < plain.total(),
+        "{} vs {plain}",
+        emitted.count
+    );
+    for point in [[0.3, 0.4, -1.2, 2.5, 0.7], [1.5, -0.2, 2.0, -0.9, -3.0]] {
+        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
+        let via_code = evaluate_emitted(&emitted, &["a", "b", "c", "d", "e"], &point);
+        for (x, y) in direct.iter().zip(&via_code) {
+            assert!(
+                (x - y).abs() <= 1e-12 * x.abs().max(1.0),
+                "{x} vs {y}: {text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_node_an_earlier_and_a_later_stage_share_is_bound_in_the_earlier() {
+    let mut arena = Arena::new();
+    let (x, y) = (arena.var("x"), arena.var("y"));
+    let sum = arena.add(x, y);
+    let sqrt = arena.call(Func::Sqrt, sum);
+    let first = arena.scale(2.0, sqrt);
+    let second = arena.call(Func::Exp, sqrt);
+    let math = MathPath::default();
+    let mut emitter = controller_symbolic::Emitter::new(&arena, &math);
+    let stage1 = emitter.emit_before(&[first], &[second]);
+    let stage2 = emitter.emit(&[second]);
+    let text = format!("{} {}", code(&stage1), code(&stage2));
+    assert_eq!(text.matches("sqrt").count(), 1, "{text}");
+    assert_eq!(stage1.bindings.len(), 1, "{text}");
+    assert_eq!(stage2.count.calls, 1, "exp only: {text}");
+}

@@ -1,0 +1,68 @@
+//! Controller constants: the parts of the law that depend on the target and the gains
+//! alone (k2/c, cot 2β0, …), computed once by `new` and read by every call.
+
+use controller_symbolic::{Arena, ExprId, Node};
+
+/// The controller constants of `roots`, where `is_parameter` tells the variables fixed
+/// by `new`: each largest compound node of parameters that a node of the state uses,
+/// and, for a sum (product) of the state, the sum (product) of its parameter operands
+/// when they are two or more.
+pub(crate) fn controller_constants(
+    arena: &mut Arena,
+    roots: &[ExprId],
+    is_parameter: impl Fn(ExprId) -> bool,
+) -> Vec<ExprId> {
+    let order = arena.reachable(roots);
+    let mut fixed = vec![false; order.last().map_or(0, |id| id.index() + 1)];
+    for &id in &order {
+        fixed[id.index()] = match arena.node(id) {
+            Node::Const(_) => true,
+            Node::Var(_) => is_parameter(id),
+            node => node.children().iter().all(|child| fixed[child.index()]),
+        };
+    }
+    let compound = |arena: &Arena, id: ExprId| match arena.node(id) {
+        Node::Const(_) | Node::Var(_) => false,
+        // −d costs nothing where it is written: as a subtraction
+        Node::Mul(operands) => {
+            !(operands.len() == 2 && arena.as_constant(operands[0]) == Some(-1.0))
+        }
+        _ => true,
+    };
+    let mut constants: Vec<ExprId> = roots
+        .iter()
+        .copied()
+        .filter(|&root| fixed[root.index()] && compound(arena, root))
+        .collect();
+    for &id in order.iter().filter(|id| !fixed[id.index()]) {
+        let node = arena.node(id).clone();
+        let parameters: Vec<ExprId> = node
+            .children()
+            .iter()
+            .copied()
+            .filter(|&child| fixed[child.index()] && arena.as_constant(child).is_none())
+            .collect();
+        match node {
+            Node::Add(_) | Node::Mul(_) if parameters.len() >= 2 => {
+                let group = match node {
+                    Node::Add(_) => arena.sum(parameters.iter().copied()),
+                    _ => arena.product(parameters.iter().copied()),
+                };
+                // usable only as exactly these operands (see `Emitter::share`)
+                let mut operands = arena.node(group).children().to_vec();
+                operands.sort_unstable();
+                let mut wanted = parameters.clone();
+                wanted.sort_unstable();
+                if operands == wanted {
+                    constants.push(group);
+                } else {
+                    constants.extend(parameters.into_iter().filter(|&p| compound(arena, p)));
+                }
+            }
+            _ => constants.extend(parameters.into_iter().filter(|&p| compound(arena, p))),
+        }
+    }
+    constants.sort_unstable();
+    constants.dedup();
+    constants
+}
