@@ -1,7 +1,7 @@
 //! Derivation: from g1, g2 and γ to the polar coordinates, h1, h2, the partials of γ and
 //! the control law (27), (31), all in closed form.
 
-use controller_symbolic::{common_operands, ExprId, Func, Func2, Symbol};
+use controller_symbolic::{common_operands, ExprId, Func, Func2, OpCount, Symbol};
 
 use crate::constants::controller_constants;
 
@@ -157,17 +157,33 @@ pub(crate) fn derive(mut system: System) -> Law {
     }
 }
 
-/// The controller constants of both methods, and the groups of operands each method's
+/// The roots of both methods with their sums factored, their controller constants, and
+/// the groups of operands each method's
 /// sums and products share (with the constants available).
-fn shared_parts(system: &mut System, parts: &Parts, methods: [&mut Measured; 2]) -> Vec<ExprId> {
+fn shared_parts(
+    system: &mut System,
+    parts: &Parts,
+    mut methods: [&mut Measured; 2],
+) -> Vec<ExprId> {
     let parameters: Vec<ExprId> = system
         .target
         .iter()
         .chain(&[parts.k1, parts.k2, parts.c])
         .copied()
         .collect();
-    let roots: Vec<ExprId> = methods.iter().flat_map(|method| method.roots()).collect();
     let a = &mut system.arena;
+    let roots: Vec<ExprId> = methods.iter().flat_map(|method| method.roots()).collect();
+    let factored = a.factor_sums(&roots);
+    // factoring may unshare a product used elsewhere: kept only where it saves
+    if OpCount::of(a, &factored).total() < OpCount::of(a, &roots).total() {
+        let mut factored = factored.into_iter();
+        for method in &mut methods {
+            for root in method.polar.iter_mut().chain(method.law.iter_mut()) {
+                *root = factored.next().expect("one per root");
+            }
+        }
+    }
+    let roots: Vec<ExprId> = methods.iter().flat_map(|method| method.roots()).collect();
     let constants = controller_constants(a, &roots, |var| parameters.contains(&var));
     for method in methods {
         method.groups = common_operands(a, &method.roots(), &constants);

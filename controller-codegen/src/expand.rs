@@ -1,7 +1,7 @@
 //! Emission: the derived law as a struct, its constructor, its methods and an
 //! implementation of `controller_core::PolarSystem`.
 
-use controller_symbolic::{Emitter, ExprId, MathPath};
+use controller_symbolic::{Emitted, Emitter, ExprId, MathPath, OpCount};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -21,10 +21,10 @@ pub(crate) fn items(
     vis: &syn::Visibility,
     name: &Ident,
 ) -> TokenStream {
-    let docs = docs::law_docs(law);
     let constructor = constructor(law);
-    let control_from_state = control(law, Measured::State);
-    let control_from_error = control(law, Measured::Error);
+    let (control_from_state, count) = control(law, Measured::State);
+    let (control_from_error, _) = control(law, Measured::Error);
+    let docs = docs::law_docs(law, count);
     let accessors = accessors(law);
     let constant_count = law.constants.len();
     let (lo, hi) = law.system.omega;
@@ -84,11 +84,13 @@ pub(crate) fn items(
             fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 { #name::gamma_dbeta(self, alpha, beta) }
             fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 { #name::sin_over_gamma(self, alpha, beta) }
             fn polar(&self, xi: &[f64; 3]) -> ::controller_core::Polar { #name::polar(self, xi) }
+            #[inline]
             fn control(&self, xi: &[f64; 3])
                 -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
             {
                 #name::control(self, xi)
             }
+            #[inline]
             fn control_from_error(&self, x: &[f64; 3])
                 -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
             {
@@ -126,7 +128,7 @@ impl Inputs {
 
 /// Defines the controller constants of `law` in `emitter`, read from `self`, and lets it
 /// write sums and products with them.
-pub(crate) fn define_constants(law: &Law, emitter: &mut Emitter<'_>) {
+fn define_constants(law: &Law, emitter: &mut Emitter<'_>) {
     for (i, &constant) in law.constants.iter().enumerate() {
         emitter.define(constant, quote!(self.constants[#i]));
     }
@@ -194,7 +196,11 @@ fn constructor(law: &Law) -> TokenStream {
         .collect();
     let values = body(law, &Inputs(inputs), &roots, |out| {
         let (beta0, constants) = out.split_first().expect("β0 first");
-        quote!((#beta0, [#(#constants),*]))
+        // bound first: an array literal of long expressions trips `possible_missing_comma`
+        let names: Vec<Ident> = (0..constants.len())
+            .map(|i| format_ident!("constant_{}", i, span = Span::mixed_site()))
+            .collect();
+        quote!(#(let #names: f64 = #constants;)* (#beta0, [#(#names),*]))
     });
     let count = law.constants.len();
     quote! {
@@ -249,48 +255,69 @@ fn control_inputs(law: &Law, measured: Measured, input: &Ident) -> Inputs {
     }
 }
 
-/// `control(xi)` or `control_from_error(x)`: the polar coordinates, the feasibility
-/// checks, then u1 (31), u2 (27).
-fn control(law: &Law, measured: Measured) -> TokenStream {
-    let xi = local(if measured == Measured::State {
-        "xi"
-    } else {
-        "x"
-    });
-    let parts = &law.parts;
-    let arena = &law.system.arena;
-    let math = MathPath::default();
-    let mut emitter = Emitter::new(arena, &math);
+/// The local names of the polar stage's outputs.
+const POLAR_NAMES: [&str; 7] = [
+    "rho_alpha",
+    "rho_beta",
+    "cos_beta_alpha",
+    "x2",
+    "x3",
+    "g22",
+    "g23",
+];
+
+/// A control method's code in two stages: the polar coordinates and the vectors the
+/// feasibility checks test, then `law_roots` (computed only once the checks pass), in an
+/// emitter that knows the inputs, the controller constants and the method's groups.
+fn stages<'a>(
+    law: &'a Law,
+    measured: Measured,
+    inputs: &Inputs,
+    math: &'a MathPath,
+    law_roots: &[ExprId],
+) -> (Emitter<'a>, Emitted, Emitted) {
+    let mut emitter = Emitter::new(&law.system.arena, math);
     // the angles themselves are needed only to report an infeasible state: Ω and Ω′ are
     // tested on the vectors x* and g*2, without an atan2
     let roots = match measured {
         Measured::State => &law.from_state,
         Measured::Error => &law.from_error,
     };
-    let (stage1, stage2) = (roots.polar, roots.law);
-    let inputs = control_inputs(law, measured, &xi);
     inputs.define(&mut emitter);
     define_constants(law, &mut emitter);
     emitter.share(&roots.groups);
-    let polar = emitter.emit_before(&stage1, &stage2);
-    let names = [
-        "rho_alpha",
-        "rho_beta",
-        "cos_beta_alpha",
-        "x2",
-        "x3",
-        "g22",
-        "g23",
-    ]
-    .map(local);
-    let [rho_alpha, _, cos_beta_alpha, x2, x3, g22, g23] = &names;
-    for (id, name) in stage1.iter().zip(&names) {
+    let polar = emitter.emit_before(&roots.polar, law_roots);
+    for (id, name) in roots.polar.iter().zip(POLAR_NAMES.map(local)) {
         emitter.define(*id, quote!(#name));
     }
     let cos_m = local("cos_m");
-    emitter.define(parts.cos_m, quote!(#cos_m));
-    let law_code = emitter.emit(&stage2);
+    emitter.define(law.parts.cos_m, quote!(#cos_m));
+    let law_code = emitter.emit(law_roots);
+    (emitter, polar, law_code)
+}
+
+/// `control(xi)` or `control_from_error(x)`: the polar coordinates, the feasibility
+/// checks, then u1 (31), u2 (27); and the operation count of u1 and u2.
+fn control(law: &Law, measured: Measured) -> (TokenStream, OpCount) {
+    let xi = local(if measured == Measured::State {
+        "xi"
+    } else {
+        "x"
+    });
+    let math = MathPath::default();
+    let inputs = control_inputs(law, measured, &xi);
+    let stage2 = match measured {
+        Measured::State => law.from_state.law,
+        Measured::Error => law.from_error.law,
+    };
+    let (emitter, polar, law_code) = stages(law, measured, &inputs, &math, &stage2);
     let lets = inputs.lets(&emitter);
+    // the law as SymPy counts it: u1 and u2, without the values only the checks use
+    let (_, polar_part, law_part) = stages(law, measured, &inputs, &math, &stage2[..2]);
+    let count = polar_part.count + law_part.count;
+    let names = POLAR_NAMES.map(local);
+    let [rho_alpha, _, cos_beta_alpha, x2, x3, g22, g23] = &names;
+    let cos_m = local("cos_m");
     let (polar_bindings, polar_values) = (&polar.bindings, &polar.outputs);
     let (law_bindings, law_values) = (&law_code.bindings, &law_code.outputs);
     let law_names = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
@@ -308,13 +335,14 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
              computed from x itself: no cancellation when x is small.",
         ),
     };
-    quote! {
+    let code = quote! {
         #[doc = #doc]
         ///
         /// # Errors
         ///
         /// A non-finite state, ρα = 0, β ∉ Ω, α in neither Ω nor Ω′, h1 g11 = 0,
         /// ∂γ/∂β = 0, or a non-finite result: never a NaN in place of a control.
+        #[inline]
         pub fn #method(&self, #xi: &[f64; 3])
             -> ::core::result::Result<::controller_core::Control, #error>
         {
@@ -351,7 +379,8 @@ fn control(law: &Law, measured: Measured) -> TokenStream {
             }
             ::core::result::Result::Ok(::controller_core::Control { u1: #u1, u2: #u2 })
         }
-    }
+    };
+    (code, count)
 }
 
 /// A method name, resolved at the call site (the caller calls it).

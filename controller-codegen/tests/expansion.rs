@@ -55,7 +55,7 @@ fn operation_counts_are_documented_and_no_larger_than_sympys() {
     for (name, sympy) in [("SystemA", 70), ("SystemB", 87)] {
         let text = expand(name).to_token_stream().to_string();
         let line = text
-            .split("computes u1 and u2 from ξ in ")
+            .split("what its checks test) in ")
             .nth(1)
             .expect("the count in the docs");
         let total =

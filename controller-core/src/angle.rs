@@ -136,6 +136,7 @@ impl Directions {
     }
 
     /// arg v ∈ Ω, for v ≠ 0: v lies strictly between the ends, counter-clockwise from lo.
+    #[inline]
     pub fn contains(&self, v: [f64; 2]) -> bool {
         let after_lo = cross(self.lo, v);
         let before_hi = cross(v, self.hi);
@@ -148,6 +149,7 @@ impl Directions {
     }
 
     /// Which of Ω, Ω′ holds arg v (`None` for neither, or for v = 0).
+    #[inline]
     pub fn branch(&self, v: [f64; 2]) -> Option<Branch> {
         if self.contains(v) {
             Some(Branch::Omega)

@@ -137,8 +137,22 @@ fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId])
     if c != 1.0 {
         numerator.push(Form::Number(c));
     }
+    // a bound reciprocal is divided by, not multiplied by, where the product divides
+    // anyway: one division, `1 / (a * b)`, rather than a division of a division,
+    // `t / b` with `t = 1 / a`, which doubles the latency
+    let divides = factors.iter().any(|&factor| {
+        matches!(*arena.node(factor), Node::Pow(_, n) if n < 0) && !schedule.is_opaque(factor)
+    });
     for &factor in factors {
         match *arena.node(factor) {
+            Node::Pow(base, n)
+                if divides
+                    && n < 0
+                    && schedule.is_opaque(factor)
+                    && schedule.is_named(arena, base) =>
+            {
+                denominator.push(positive_power(base, n.unsigned_abs()));
+            }
             Node::Pow(..) if !schedule.is_opaque(factor) => {
                 let (base, n) = schedule.power(arena, factor);
                 let written = positive_power(base, n.unsigned_abs());

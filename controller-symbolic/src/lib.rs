@@ -10,6 +10,7 @@
 //! - [`Tape`] and [`Arena::eval`]: an `f64` interpreter;
 //! - [`emit()`]: straight-line Rust as a `proc_macro2::TokenStream`, every shared node bound
 //!   once with `let`, math calls through a caller-chosen path;
+//! - [`Arena::factor_sums`]: factors shared by terms of sums taken out of them;
 //! - [`common_operands`]: sub-sums and sub-products shared by several sums (products);
 //! - [`Arena::print`]: a readable printer, and [`OpCount`]: the operation count of emitted code;
 //! - [`parse_expr`]: expressions from `syn::Expr`, errors spanned at the offending token.
@@ -36,6 +37,7 @@ mod count;
 mod diff;
 pub mod emit;
 mod eval;
+mod factor;
 mod form;
 pub mod func;
 mod identities;

@@ -302,3 +302,38 @@ fn a_product_that_simplifies_a_base_is_collected_again() {
     let xy = a.mul(x, y);
     assert_eq!(product, a.scale(2.0, xy));
 }
+
+#[test]
+fn factoring_takes_a_shared_factor_out_and_collects_what_is_left() {
+    let mut arena = Arena::new();
+    let (q, x) = (arena.var("q"), arena.var("x"));
+    // t = −2 − q/2 is flattened into the sum t + t·(8 + 2q) + 4q·t = t·(9 + 6q)
+    let minus_two = arena.constant(-2.0);
+    let half_q = arena.scale(-0.5, q);
+    let t = arena.add(minus_two, half_q);
+    let eight = arena.constant(8.0);
+    let two_q = arena.scale(2.0, q);
+    let inner = arena.add(eight, two_q);
+    let second = arena.mul(t, inner);
+    let four_q = arena.scale(4.0, q);
+    let third = arena.mul(four_q, t);
+    let sum = arena.sum([t, second, third]);
+    let nine = arena.constant(9.0);
+    let six_q = arena.scale(6.0, q);
+    let nine_six_q = arena.add(nine, six_q);
+    let expected = arena.mul(t, nine_six_q);
+    assert_eq!(
+        arena.factor_sums(&[sum]),
+        vec![expected],
+        "{}",
+        arena.print(sum)
+    );
+    // x·t + x has x shared: x·(1 + t); a sum with nothing shared stays
+    let xt = arena.mul(x, t);
+    let shared = arena.add(xt, x);
+    let one = arena.constant(1.0);
+    let one_t = arena.add(one, t);
+    let expected = arena.mul(x, one_t);
+    let plain = arena.add(x, q);
+    assert_eq!(arena.factor_sums(&[shared, plain]), vec![expected, plain]);
+}

@@ -159,6 +159,26 @@ proptest! {
         assert_derivative(&mut arena, e, sx, &[x, y]);
         assert_derivative(&mut arena, e, sy, &[x, y]);
     }
+
+    #[test]
+    fn factored_sums_keep_their_value(tree in smooth_tree(), x in -2.0..2.0f64, y in -2.0..2.0f64) {
+        // derivatives are sums of products sharing factors: the product rule's
+        let (mut arena, vx, vy, sx, _) = two_variables();
+        let e = tree.build(&mut arena, vx, vy);
+        let de = arena.diff(e, sx);
+        let roots = [e, de];
+        let factored = arena.factor_sums(&roots);
+        for (&root, &factored) in roots.iter().zip(&factored) {
+            let (value, after) = (arena.eval(root, &[x, y]), arena.eval(factored, &[x, y]));
+            prop_assume!(value.is_finite() && value.abs() < 1e6);
+            prop_assert!(
+                (value - after).abs() <= 1e-9 * value.abs().max(1.0),
+                "{} = {value}, factored {} = {after}",
+                arena.print(root),
+                arena.print(factored)
+            );
+        }
+    }
 }
 
 /// Random expressions built from operations smooth everywhere on the reals, exercising

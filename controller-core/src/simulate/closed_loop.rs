@@ -129,6 +129,7 @@ impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
     }
 
     /// The control at `state` as measured with the error `held.offset`, in `held.mode`.
+    #[inline]
     pub(crate) fn control_held(
         &self,
         state: &[f64; 3],
@@ -148,6 +149,7 @@ impl<'a, S: PolarSystem> ClosedLoop<'a, S> {
 
     /// The state's rate of change ẋ = g1 u1 + g2 u2 (the same in both coordinates): the
     /// vector fields at the true state, the control at the measured one.
+    #[inline]
     pub(crate) fn velocity(&self, state: &[f64; 3], held: Held) -> Result<[f64; 3], ControlError> {
         let control = self.control_held(state, held)?;
         Ok(self.velocity_under(state, control))
