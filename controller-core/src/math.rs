@@ -104,9 +104,15 @@ pub fn powf(x: f64, y: f64) -> f64 {
     }
 }
 
-/// `xⁿ` for an integer `n`, by repeated squaring.
+/// `xⁿ` for an integer `n`, by repeated squaring; the exponents of cos^m the paper uses,
+/// 1 and 3, straight-line (the loop's latency sits on the control's critical path).
 #[inline]
 pub fn powi(x: f64, n: i32) -> f64 {
+    match n {
+        1 => return x,
+        3 => return x * x * x,
+        _ => {}
+    }
     let mut base = if n < 0 { 1.0 / x } else { x };
     let mut exponent = n.unsigned_abs();
     let mut result = 1.0;

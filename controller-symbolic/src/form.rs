@@ -131,41 +131,84 @@ fn split_coefficient<'a>(arena: &Arena, factors: &'a [ExprId]) -> (f64, &'a [Exp
 }
 
 /// `c · f₁ ⋯ fₙ` for `c > 0`, with negative powers moved to a denominator.
+///
+/// Where the product divides anyway, a bound factor that divides too is written out
+/// instead: one division, `a / (b * c)`, rather than a division of a division, `t / c`
+/// with `t = a / b` (or `t = 1 / b`), which doubles the latency.
 fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId]) -> Form {
     let mut numerator = Vec::new();
     let mut denominator = Vec::new();
     if c != 1.0 {
         numerator.push(Form::Number(c));
     }
-    // a bound reciprocal is divided by, not multiplied by, where the product divides
-    // anyway: one division, `1 / (a * b)`, rather than a division of a division,
-    // `t / b` with `t = 1 / a`, which doubles the latency
     let divides = factors.iter().any(|&factor| {
         matches!(*arena.node(factor), Node::Pow(_, n) if n < 0) && !schedule.is_opaque(factor)
     });
     for &factor in factors {
-        match *arena.node(factor) {
-            Node::Pow(base, n)
-                if divides
-                    && n < 0
-                    && schedule.is_opaque(factor)
-                    && schedule.is_named(arena, base) =>
-            {
-                denominator.push(positive_power(base, n.unsigned_abs()));
-            }
-            Node::Pow(..) if !schedule.is_opaque(factor) => {
-                let (base, n) = schedule.power(arena, factor);
-                let written = positive_power(base, n.unsigned_abs());
-                if n < 0 {
-                    denominator.push(written);
-                } else {
-                    numerator.push(written);
-                }
-            }
-            _ => numerator.push(Form::Ref(factor)),
-        }
+        write_factor(
+            arena,
+            schedule,
+            factor,
+            divides,
+            &mut numerator,
+            &mut denominator,
+        );
     }
     Form::Product(numerator, denominator)
+}
+
+fn write_factor(
+    arena: &Arena,
+    schedule: &Schedule,
+    factor: ExprId,
+    divides: bool,
+    numerator: &mut Vec<Form>,
+    denominator: &mut Vec<Form>,
+) {
+    match *arena.node(factor) {
+        Node::Pow(base, n)
+            if divides && n < 0 && schedule.is_opaque(factor) && schedule.is_named(arena, base) =>
+        {
+            denominator.push(positive_power(base, n.unsigned_abs()));
+        }
+        Node::Pow(..) if !schedule.is_opaque(factor) => {
+            let (base, n) = schedule.power(arena, factor);
+            let written = positive_power(base, n.unsigned_abs());
+            if n < 0 {
+                denominator.push(written);
+            } else {
+                numerator.push(written);
+            }
+        }
+        Node::Mul(_)
+            if divides
+                && schedule.is_opaque(factor)
+                && quotient_of_names(arena, schedule, factor) =>
+        {
+            for &operand in schedule.operands(arena, factor) {
+                write_factor(arena, schedule, operand, true, numerator, denominator);
+            }
+        }
+        _ => numerator.push(Form::Ref(factor)),
+    }
+}
+
+/// Whether the product `id` divides and is written with names alone (so writing it out
+/// computes nothing twice): names, reciprocals of names, and such products.
+fn quotient_of_names(arena: &Arena, schedule: &Schedule, id: ExprId) -> bool {
+    let operands = schedule.operands(arena, id);
+    let named = |operand: ExprId| match *arena.node(operand) {
+        Node::Const(_) => false,
+        Node::Pow(base, n) => n == -1 && schedule.is_named(arena, base),
+        Node::Mul(_) => schedule.is_opaque(operand) && quotient_of_names(arena, schedule, operand),
+        _ => schedule.is_named(arena, operand),
+    };
+    let divides = |operand: &ExprId| match *arena.node(*operand) {
+        Node::Pow(_, n) => n < 0,
+        Node::Mul(_) => true,
+        _ => false,
+    };
+    operands.iter().all(|&operand| named(operand)) && operands.iter().any(divides)
 }
 
 fn power(base: ExprId, n: i32) -> Form {

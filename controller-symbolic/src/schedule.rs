@@ -183,7 +183,7 @@ fn regroup(
         .filter(|id| !known[id.index()])
         .chain(unknown_extra)
     {
-        if let Some(power) = earlier_power(arena, order, id) {
+        if let Some(power) = earlier_power(arena, order, known, id) {
             regrouped.insert(id, vec![power]);
             continue;
         }
@@ -258,16 +258,21 @@ fn written_order(
     order
 }
 
-/// The earlier power `b^m` of `order` that `id = bⁿ` is a power of (m divides n, |m| > 1),
-/// the largest such.
-fn earlier_power(arena: &Arena, order: &[ExprId], id: ExprId) -> Option<ExprId> {
+/// The earlier power `b^m` of `order`, or a known one, that `id = bⁿ` is a power of
+/// (m divides n, |m| > 1), the largest such.
+fn earlier_power(arena: &Arena, order: &[ExprId], known: &[bool], id: ExprId) -> Option<ExprId> {
     let &Node::Pow(base, n) = arena.node(id) else {
         return None;
     };
+    let known_nodes = (0..known.len())
+        .filter(|&i| known[i])
+        .map(|i| ExprId(i as u32));
     order
         .iter()
-        .take_while(|other| **other < id)
-        .filter_map(|&other| match *arena.node(other) {
+        .copied()
+        .take_while(|other| *other < id)
+        .chain(known_nodes)
+        .filter_map(|other| match *arena.node(other) {
             Node::Pow(b, m) if b == base && m.abs() > 1 && m != n && n % m == 0 => Some((other, m)),
             _ => None,
         })
