@@ -28,8 +28,15 @@ use crate::{derive, lower, spec};
 /// # Ok::<(), syn::Error>(())
 /// ```
 pub struct Interpreter {
+    /// The declared struct's name.
+    name: String,
     /// ρα, α, ρβ, β, cos(β − α) from ξ and ξd.
     polar: Tape,
+    /// g11, g21, g22, g23, h1, h2 and the values the checks test, h1 g11 and ∂γ/∂β,
+    /// from ξ.
+    fields: Tape,
+    /// γ, ∂γ/∂α, ∂γ/∂β and s/γ from α and β.
+    angles: Tape,
     /// u1, u2 from ξ, ξd, the gains, β0, cos^m(β − α) and the polar coordinates.
     law: Tape,
     /// β0 from ξd.
@@ -46,19 +53,21 @@ struct Slots {
     gains: [usize; 3],
     beta0: usize,
     cos_m: usize,
+    alpha: usize,
+    beta: usize,
 }
 
 impl Interpreter {
     /// Parses, checks and derives the declaration `input` (the body of a
     /// `polar_controller!` block), reporting every mistake as the macro would.
     pub fn new(input: TokenStream) -> syn::Result<Self> {
-        let declaration = syn::parse2(input)?;
+        let declaration: crate::ast::Declaration = syn::parse2(input)?;
         let spec = spec::resolve(&declaration)?;
         let law = derive::derive(lower::lower(&spec)?);
-        Ok(Self::from_law(&law))
+        Ok(Self::from_law(declaration.name.to_string(), &law))
     }
 
-    fn from_law(law: &Law) -> Self {
+    fn from_law(name: String, law: &Law) -> Self {
         let arena = &law.system.arena;
         let parts = &law.parts;
         let slot = |id: ExprId| arena.as_var(id).expect("a variable").index();
@@ -69,8 +78,28 @@ impl Interpreter {
             parts.beta,
             parts.cos_beta_alpha,
         ];
+        let system = &law.system;
+        let fields = [
+            system.g11,
+            system.g2[0],
+            system.g2[1],
+            system.g2[2],
+            parts.h1,
+            parts.h2,
+            law.control.h1_g11,
+            law.control.gamma_dbeta_at_state,
+        ];
+        let angles = [
+            system.gamma,
+            parts.gamma_dalpha,
+            parts.gamma_dbeta,
+            parts.sin_over_gamma,
+        ];
         Interpreter {
+            name,
             polar: Tape::new(arena, &polar),
+            fields: Tape::new(arena, &fields),
+            angles: Tape::new(arena, &angles),
             law: Tape::new(arena, &[law.control.u1, law.control.u2]),
             beta0: Tape::new(arena, &[parts.beta0_at_target]),
             slots: Slots {
@@ -79,10 +108,17 @@ impl Interpreter {
                 gains: [parts.k1, parts.k2, parts.c].map(slot),
                 beta0: slot(parts.beta0),
                 cos_m: slot(parts.cos_m),
+                alpha: slot(system.alpha),
+                beta: slot(system.beta),
             },
             symbols: arena.symbol_count(),
             omega: law.system.omega,
         }
+    }
+
+    /// The name of the declared struct.
+    pub fn name(&self) -> &str {
+        &self.name
     }
 
     /// The interval Ω of the declaration.
@@ -97,6 +133,24 @@ impl Interpreter {
             env[*slot] = *value;
         }
         self.beta0.eval(&env)[0]
+    }
+
+    /// `[g11, g21, g22, g23, h1, h2, h1 g11, ∂γ/∂β]` at ξ (∂γ/∂β at ξ's angles) for
+    /// the target ξd.
+    pub fn fields(&self, xi: &[f64; 3], target: &[f64; 3]) -> [f64; 8] {
+        let out = self
+            .fields
+            .eval(&self.environment(xi, target, [0.0; 4], 0.0));
+        core::array::from_fn(|i| out[i])
+    }
+
+    /// `[γ, ∂γ/∂α, ∂γ/∂β, s/γ]` at the angles α, β.
+    pub fn angles(&self, alpha: f64, beta: f64) -> [f64; 4] {
+        let mut env = vec![0.0; self.symbols];
+        env[self.slots.alpha] = alpha;
+        env[self.slots.beta] = beta;
+        let out = self.angles.eval(&env);
+        core::array::from_fn(|i| out[i])
     }
 
     /// The polar coordinates `[ρα, α, ρβ, β]` of ξ.

@@ -113,6 +113,44 @@ impl Experiment {
     }
 
     fn simulate<S: PolarSystem>(&self, system: &S) -> Trajectory {
+        self.simulation().run(system)
+    }
+
+    /// How the run is simulated.
+    pub fn simulation(&self) -> Simulation {
+        Simulation {
+            xi0: self.xi0,
+            horizon: self.horizon,
+            hybrid: self.hybrid,
+            coordinates: self.coordinates,
+            integrator: self.integrator,
+            every: self.every,
+        }
+    }
+}
+
+/// How a run is simulated, whatever the system: from ξ(0) for `horizon` seconds, under
+/// the hybrid law or the original one, integrating `coordinates` with `integrator`, a
+/// sample recorded `every` seconds.
+#[derive(Clone, Copy, Debug)]
+pub struct Simulation {
+    /// ξ(0).
+    pub xi0: [f64; 3],
+    /// The horizon, s.
+    pub horizon: f64,
+    /// The hybrid law (49), or the original one.
+    pub hybrid: Option<Hybrid>,
+    /// What is integrated.
+    pub coordinates: Coordinates,
+    /// How.
+    pub integrator: Integrator,
+    /// The recording interval, s.
+    pub every: f64,
+}
+
+impl Simulation {
+    /// The closed loop of `system`, simulated.
+    pub fn run<S: PolarSystem>(&self, system: &S) -> Trajectory {
         let mut closed_loop = ClosedLoop::new(system).in_coordinates(self.coordinates);
         if let Some(hybrid) = self.hybrid {
             closed_loop = closed_loop.with_hybrid(hybrid);

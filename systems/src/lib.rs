@@ -17,6 +17,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+pub mod declared;
 pub mod experiments;
 pub mod summary;
 pub mod sweep;

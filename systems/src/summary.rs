@@ -7,7 +7,8 @@ use controller_core::angle::{ominus, Branch, Omega};
 use controller_core::simulate::{Sample, Trajectory};
 use serde::Serialize;
 
-use crate::experiments::{Experiment, SystemKind};
+use crate::experiments::{Experiment, Simulation, SystemKind};
+use controller_core::Gains;
 
 /// Times at which ‖x‖ is reported, s.
 pub const NORM_TIMES: [f64; 3] = [5.0, 10.0, 15.0];
@@ -33,8 +34,8 @@ pub struct GainsJson {
 pub struct RunSummary {
     /// The run's name, e.g. `A1`.
     pub name: String,
-    /// `"A"` or `"B"`.
-    pub system: SystemKind,
+    /// `"A"` or `"B"`, or the name of a system declared at run time.
+    pub system: String,
     /// ξ(0).
     pub xi0: [f64; 3],
     /// ξd.
@@ -73,26 +74,58 @@ pub struct RunSummary {
 
 /// The summary of `run`, the trajectory of `experiment`.
 pub fn summarize(experiment: &Experiment, omega: Omega, run: &Trajectory) -> RunSummary {
-    let g = experiment.gains;
+    let system = match experiment.system {
+        SystemKind::A => "A",
+        SystemKind::B => "B",
+    };
+    let label = Label {
+        name: &experiment.name,
+        system,
+        target: experiment.target,
+        gains: experiment.gains,
+    };
+    summarize_run(&label, &experiment.simulation(), omega, run)
+}
+
+/// What names a run in its summary.
+pub struct Label<'a> {
+    /// The run's name.
+    pub name: &'a str,
+    /// The system's name.
+    pub system: &'a str,
+    /// ξd.
+    pub target: [f64; 3],
+    /// The gains.
+    pub gains: Gains,
+}
+
+/// The summary of `run`, simulated as `simulation` says.
+pub fn summarize_run(
+    label: &Label<'_>,
+    simulation: &Simulation,
+    omega: Omega,
+    run: &Trajectory,
+) -> RunSummary {
+    let g = label.gains;
     let last = run.last();
     let switches = run.switch_times();
     RunSummary {
-        name: experiment.name.clone(),
-        system: experiment.system,
-        xi0: experiment.xi0,
-        target: experiment.target,
+        name: label.name.to_owned(),
+        system: label.system.to_owned(),
+        xi0: simulation.xi0,
+        target: label.target,
         gains: GainsJson {
             k1: g.k1,
             k2: g.k2,
             m: g.m,
             c: g.c,
         },
-        hybrid_eps: experiment.hybrid.map(|h| h.eps_in),
-        coordinates: match experiment.coordinates {
+        hybrid_eps: simulation.hybrid.map(|h| h.eps_in),
+        coordinates: match simulation.coordinates {
             controller_core::simulate::Coordinates::Original => "original",
             controller_core::simulate::Coordinates::Error => "error",
         },
-        horizon: experiment.horizon,
+        horizon: simulation.horizon,
         norm_x_at: NORM_TIMES
             .iter()
             .map(|&t| (format!("{t}"), norm_at(run, t)))

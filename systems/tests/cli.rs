@@ -216,3 +216,42 @@ fn reproduce_writes_every_figure_and_the_summaries() {
         "the summary table is printed"
     );
 }
+
+#[test]
+fn simulate_a_system_declared_in_a_file() {
+    let spec = concat!(env!("CARGO_MANIFEST_DIR"), "/specs/system_b.polar");
+    let output = polar(&["simulate", "--spec", spec, "--xi0", "1,4,6"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let summary: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    assert_eq!(summary["system"], "SystemB");
+    // the paper's B1, interpreted: ‖x(15)‖ as the generated law's, below 1e-5
+    let norm = summary["final_norm_x"].as_f64().unwrap();
+    assert!(norm < 1e-5, "{summary}");
+}
+
+#[test]
+fn a_mistake_in_a_spec_file_is_shown_at_its_line_and_column() {
+    let dir = scratch("bad-spec");
+    let path = dir.join("bad.polar");
+    std::fs::write(
+        &path,
+        "struct Bad {\n    state: [xi1, xi2, xi3],\n    g1: [1, 0, 0],\n    g2: [0, 1, xi1 +],\n}\n",
+    )
+    .unwrap();
+    let output = polar(&[
+        "simulate",
+        "--spec",
+        path.to_str().unwrap(),
+        "--xi0",
+        "1,4,6",
+    ]);
+    assert!(!output.status.success());
+    let text = stderr(&output);
+    assert!(text.contains("bad.polar:4:"), "{text}");
+    let output = polar(&["simulate", "--spec", "/nonexistent.polar", "--xi0", "1,4,6"]);
+    assert!(
+        stderr(&output).contains("cannot read /nonexistent.polar"),
+        "{}",
+        stderr(&output)
+    );
+}

@@ -7,18 +7,23 @@ use controller_core::angle::Omega;
 use controller_core::hybrid::{Hybrid, Mode};
 use controller_core::simulate::{Coordinates, Trajectory};
 use controller_core::{ControlError, Gains, PolarSystem};
-use systems::experiments::{Experiment, Integrator, SystemKind};
-use systems::summary::summarize;
+use systems::declared::{self, Declared};
+use systems::experiments::{Experiment, Integrator, Simulation, SystemKind};
+use systems::summary::{summarize, summarize_run, Label};
 use systems::{plot, SystemA, SystemB};
 
 use crate::args::Vector3;
 
-/// One run of System A or B.
+/// One run of System A or B, or of a system declared in a file.
 #[derive(clap::Args)]
 pub(crate) struct Args {
     /// The system: `a` (eq. 52) or `b` (eq. 53).
-    #[arg(long, value_parser = parse_system)]
-    system: SystemKind,
+    #[arg(long, value_parser = parse_system, required_unless_present = "spec")]
+    system: Option<SystemKind>,
+    /// A file declaring the system, as the body of a `polar_controller!` block (see
+    /// systems/specs/): its law is derived and interpreted at run time.
+    #[arg(long, conflicts_with = "system")]
+    spec: Option<PathBuf>,
     /// The initial state ξ(0), e.g. `1,4,6` (or `-1,4,6`).
     #[arg(long, allow_hyphen_values = true)]
     xi0: Vector3,
@@ -84,10 +89,45 @@ fn parse_system(text: &str) -> Result<SystemKind, String> {
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), String> {
-    let experiment = experiment(args)?;
-    feasible(&experiment)?;
-    let trajectory = experiment.run().map_err(|e| e.to_string())?;
-    let summary = summarize(&experiment, omega(experiment.system), &trajectory);
+    let simulation = simulation(args)?;
+    let gains = gains(args);
+    let (summary, trajectory, title) = match (&args.spec, args.system) {
+        (Some(path), _) => {
+            let origin = path.display().to_string();
+            let text =
+                std::fs::read_to_string(path).map_err(|e| format!("cannot read {origin}: {e}"))?;
+            let law = declared::parse(&text, &origin)?;
+            let system = Declared::new(law, args.target.0, gains).map_err(|e| e.to_string())?;
+            feasible_start(&system, &simulation)?;
+            let trajectory = simulation.run(&system);
+            let label = Label {
+                name: "simulate",
+                system: system.name(),
+                target: args.target.0,
+                gains,
+            };
+            let summary = summarize_run(&label, &simulation, system.omega(), &trajectory);
+            let title = format!("{} from {:?}", system.name(), simulation.xi0);
+            (summary, trajectory, title)
+        }
+        (None, Some(kind)) => {
+            let experiment = Experiment {
+                target: args.target.0,
+                horizon: simulation.horizon,
+                hybrid: simulation.hybrid,
+                coordinates: simulation.coordinates,
+                integrator: simulation.integrator,
+                every: simulation.every,
+                ..Experiment::paper("simulate", "", kind, simulation.xi0).with_gains(gains)
+            };
+            feasible(&experiment)?;
+            let trajectory = experiment.run().map_err(|e| e.to_string())?;
+            let summary = summarize(&experiment, omega(kind), &trajectory);
+            let title = format!("System {kind:?} from {:?}", experiment.xi0);
+            (summary, trajectory, title)
+        }
+        (None, None) => return Err("give --system or --spec".to_owned()),
+    };
     if let Some(path) = &args.csv {
         std::fs::write(path, csv(&trajectory))
             .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -98,12 +138,7 @@ pub(crate) fn run(args: &Args) -> Result<(), String> {
         std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     }
     if let Some(path) = &args.svg {
-        plot::four_panel(
-            path,
-            &format!("System {:?} from {:?}", experiment.system, experiment.xi0),
-            &trajectory,
-        )
-        .map_err(|e| e.to_string())?;
+        plot::four_panel(path, &title, &trajectory).map_err(|e| e.to_string())?;
     }
     println!(
         "{}",
@@ -115,8 +150,8 @@ pub(crate) fn run(args: &Args) -> Result<(), String> {
     }
 }
 
-/// The run the flags describe.
-fn experiment(args: &Args) -> Result<Experiment, String> {
+/// How the flags say to simulate.
+fn simulation(args: &Args) -> Result<Simulation, String> {
     if !(args.horizon.is_finite() && args.horizon > 0.0) {
         return Err(format!("--horizon must be positive, got {}", args.horizon));
     }
@@ -143,21 +178,23 @@ fn experiment(args: &Args) -> Result<Experiment, String> {
     } else {
         Coordinates::Original
     };
-    let gains = Gains {
-        k1: args.k1,
-        k2: args.k2,
-        m: args.m,
-        c: args.c,
-    };
-    Ok(Experiment {
-        target: args.target.0,
+    Ok(Simulation {
+        xi0: args.xi0.0,
         horizon: args.horizon,
         hybrid,
         coordinates,
         integrator,
         every: args.every,
-        ..Experiment::paper("simulate", "", args.system, args.xi0.0).with_gains(gains)
     })
+}
+
+fn gains(args: &Args) -> Gains {
+    Gains {
+        k1: args.k1,
+        k2: args.k2,
+        m: args.m,
+        c: args.c,
+    }
 }
 
 fn omega(system: SystemKind) -> Omega {
@@ -177,20 +214,25 @@ fn feasible(experiment: &Experiment) -> Result<(), String> {
             xi0[0], target[0]
         ));
     }
-    let at_start = match experiment.system {
-        SystemKind::A => check_start(
+    let simulation = experiment.simulation();
+    match experiment.system {
+        SystemKind::A => feasible_start(
             &SystemA::new(target, experiment.gains).map_err(|e| e.to_string())?,
-            xi0,
+            &simulation,
         ),
-        SystemKind::B => check_start(
+        SystemKind::B => feasible_start(
             &SystemB::new(target, experiment.gains).map_err(|e| e.to_string())?,
-            xi0,
+            &simulation,
         ),
-    };
-    let hybrid_start = experiment
+    }
+}
+
+/// Whether `system`'s controller is defined at the start of `simulation`.
+fn feasible_start<S: PolarSystem>(system: &S, simulation: &Simulation) -> Result<(), String> {
+    let hybrid_start = simulation
         .hybrid
-        .map(|h| h.initial_mode(rho_alpha(xi0, target)));
-    match at_start {
+        .map(|h| h.initial_mode(rho_alpha(simulation.xi0, system.target())));
+    match check_start(system, simulation.xi0) {
         // the hybrid law starts in its local mode near ρα = 0, where the polar law is not needed
         Err(_) if hybrid_start == Some(Mode::Local) => Ok(()),
         other => other,

@@ -1,0 +1,180 @@
+//! A system declared at run time: the `polar_controller!` language read from text, its law
+//! derived and evaluated by the expression engine's interpreter, so a new system can be
+//! explored without recompiling (`polar simulate --spec FILE`).
+
+use controller_codegen::interpret::Interpreter;
+use controller_core::angle::{Directions, Omega};
+use controller_core::{ConfigError, Control, ControlError, Gains, Polar, PolarSystem};
+
+/// Reads a declaration: the body of a `polar_controller!` block, as in a `.polar` file.
+/// Every mistake is reported, one per line, as `origin:line:column: message`.
+///
+/// # Errors
+///
+/// Text that is not a declaration, or a declaration the macro would reject.
+pub fn parse(text: &str, origin: &str) -> Result<Interpreter, String> {
+    let at = |span: proc_macro2::Span| {
+        let start = span.start();
+        format!("{origin}:{}:{}", start.line, start.column + 1)
+    };
+    let tokens: proc_macro2::TokenStream = text
+        .parse()
+        .map_err(|error: proc_macro2::LexError| format!("{}: {error}", at(error.span())))?;
+    Interpreter::new(tokens).map_err(|errors| {
+        errors
+            .into_iter()
+            .map(|error| format!("{}: {error}", at(error.span())))
+            .collect::<Vec<_>>()
+            .join("\n")
+    })
+}
+
+/// A declared system with a target and gains: a [`PolarSystem`] whose law is interpreted,
+/// with the same feasibility checks as the generated `control`.
+pub struct Declared {
+    law: Interpreter,
+    name: &'static str,
+    target: [f64; 3],
+    gains: Gains,
+    beta0: f64,
+    omega: Omega,
+    directions: Directions,
+}
+
+impl Declared {
+    /// The controller of `law` driving it to `target` with `gains`.
+    ///
+    /// # Errors
+    ///
+    /// As the generated `new`: a gain out of range, a non-finite target, or β0 outside Ω.
+    pub fn new(law: Interpreter, target: [f64; 3], gains: Gains) -> Result<Self, ConfigError> {
+        gains.validate()?;
+        if let Some(index) = target.iter().position(|value| !value.is_finite()) {
+            let value = target[index];
+            return Err(ConfigError::NonFiniteTarget { index, value });
+        }
+        let (lo, hi) = law.omega();
+        let omega = Omega::new(lo, hi);
+        let beta0 = law.beta0(&target);
+        if !omega.contains(beta0) {
+            return Err(ConfigError::Beta0OutsideOmega { beta0, omega });
+        }
+        // the trait names a system by a `&'static str`: one small string per declaration read
+        let name = Box::leak(law.name().to_owned().into_boxed_str());
+        Ok(Declared {
+            law,
+            name,
+            target,
+            gains,
+            beta0,
+            omega,
+            directions: Directions::of(&omega),
+        })
+    }
+
+    fn gains_array(&self) -> [f64; 4] {
+        let g = self.gains;
+        [g.k1, g.k2, f64::from(g.m), g.c]
+    }
+}
+
+impl PolarSystem for Declared {
+    fn name(&self) -> &'static str {
+        self.name
+    }
+
+    fn target(&self) -> [f64; 3] {
+        self.target
+    }
+
+    fn gains(&self) -> Gains {
+        self.gains
+    }
+
+    fn omega(&self) -> Omega {
+        self.omega
+    }
+
+    fn beta0(&self) -> f64 {
+        self.beta0
+    }
+
+    fn g1(&self, xi: &[f64; 3]) -> [f64; 3] {
+        [self.law.fields(xi, &self.target)[0], 0.0, 0.0]
+    }
+
+    fn g2(&self, xi: &[f64; 3]) -> [f64; 3] {
+        let [_, g21, g22, g23, ..] = self.law.fields(xi, &self.target);
+        [g21, g22, g23]
+    }
+
+    fn h1(&self, xi: &[f64; 3]) -> f64 {
+        self.law.fields(xi, &self.target)[4]
+    }
+
+    fn h2(&self, xi: &[f64; 3]) -> f64 {
+        self.law.fields(xi, &self.target)[5]
+    }
+
+    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
+        self.law.angles(alpha, beta)[0]
+    }
+
+    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
+        self.law.angles(alpha, beta)[1]
+    }
+
+    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
+        self.law.angles(alpha, beta)[2]
+    }
+
+    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
+        self.law.angles(alpha, beta)[3]
+    }
+
+    fn polar(&self, xi: &[f64; 3]) -> Polar {
+        let [rho_alpha, alpha, rho_beta, beta] = self.law.polar(xi, &self.target);
+        Polar {
+            rho_alpha,
+            alpha,
+            rho_beta,
+            beta,
+        }
+    }
+
+    /// The checks of the generated `control`, in its order, then the interpreted law.
+    fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError> {
+        if let Some(index) = xi.iter().position(|value| !value.is_finite()) {
+            let value = xi[index];
+            return Err(ControlError::NonFiniteState { index, value });
+        }
+        let polar = self.polar(xi);
+        let [_, _, g22, g23, _, _, h1_g11, gamma_dbeta] = self.law.fields(xi, &self.target);
+        let (x2, x3) = (xi[1] - self.target[1], xi[2] - self.target[2]);
+        // ρα is a norm: zero, or NaN from an overflow, fails
+        if polar.rho_alpha.is_nan() || polar.rho_alpha <= 0.0 {
+            return Err(ControlError::RhoAlphaZero);
+        }
+        if !self.directions.contains([g22, g23]) {
+            let (beta, omega) = (polar.beta, self.omega);
+            return Err(ControlError::BetaOutsideOmega { beta, omega });
+        }
+        if self.directions.branch([x2, x3]).is_none() {
+            let (alpha, omega) = (polar.alpha, self.omega);
+            return Err(ControlError::AlphaOutsideDomain { alpha, omega });
+        }
+        let [u1, u2] = self
+            .law
+            .control(xi, &self.target, self.gains_array(), self.beta0);
+        if h1_g11 == 0.0 || !h1_g11.is_finite() {
+            return Err(ControlError::InputGainVanishes { h1_g11 });
+        }
+        if gamma_dbeta == 0.0 {
+            return Err(ControlError::GammaDbetaVanishes);
+        }
+        if !(u1.is_finite() && u2.is_finite()) {
+            return Err(ControlError::NonFiniteControl { u1, u2 });
+        }
+        Ok(Control { u1, u2 })
+    }
+}

@@ -1,0 +1,114 @@
+//! A system declared at run time (`polar simulate --spec`): the law read from
+//! systems/specs/*.polar, derived and interpreted, against the code `polar_controller!`
+//! generates for the same declaration, and the errors a file's mistakes get.
+
+use controller_core::{ControlError, Gains, PolarSystem};
+use rand::rngs::StdRng;
+use rand::{Rng, SeedableRng};
+use systems::declared::{self, Declared};
+use systems::{SystemA, SystemB};
+
+use workspace_tests::TARGET;
+
+fn spec(file: &str) -> Declared {
+    let path = format!("{}/../systems/specs/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).expect("the spec file");
+    let law = declared::parse(&text, file).expect("the spec parses");
+    Declared::new(law, TARGET, Gains::PAPER).expect("a valid controller")
+}
+
+/// At 1000 random states where the generated law is defined (in Ω and Ω′, near the
+/// singular line too), both give the same control; the worst relative difference.
+fn agree<S: PolarSystem>(generated: &S, declared: &Declared, xi1_range: (f64, f64)) -> f64 {
+    let mut rng = StdRng::seed_from_u64(0xdec1);
+    let (mut compared, mut worst) = (0, 0.0f64);
+    while compared < 1000 {
+        let xi = [
+            rng.random_range(xi1_range.0..xi1_range.1),
+            TARGET[1] + rng.random_range(-4.0..4.0),
+            TARGET[2] + rng.random_range(-4.0..4.0),
+        ];
+        let Ok(expected) = generated.control(&xi) else {
+            // the same state is infeasible for both, for the same reason
+            let (a, b) = (generated.control(&xi), declared.control(&xi));
+            assert_eq!(
+                std::mem::discriminant(&a.unwrap_err()),
+                std::mem::discriminant(&b.expect_err("infeasible for both")),
+                "at {xi:?}"
+            );
+            continue;
+        };
+        let got = declared.control(&xi).expect("feasible for both");
+        for (a, b) in [(expected.u1, got.u1), (expected.u2, got.u2)] {
+            let scale = a.abs().max(1.0);
+            assert!((a - b).abs() <= 1e-12 * scale, "at {xi:?}: {a} vs {b}");
+            worst = worst.max((a - b).abs() / scale);
+        }
+        compared += 1;
+    }
+    worst
+}
+
+#[test]
+fn the_declared_law_of_system_a_is_the_generated_one() {
+    let worst = agree(
+        &SystemA::new(TARGET, Gains::PAPER).unwrap(),
+        &spec("system_a.polar"),
+        (-3.0, 6.0),
+    );
+    println!("System A: worst relative difference {worst:.2e} over 1000 states");
+}
+
+#[test]
+fn the_declared_law_of_system_b_is_the_generated_one() {
+    let worst = agree(
+        &SystemB::new(TARGET, Gains::PAPER).unwrap(),
+        &spec("system_b.polar"),
+        (0.3, 6.0),
+    );
+    println!("System B: worst relative difference {worst:.2e} over 1000 states");
+}
+
+#[test]
+fn the_declared_system_answers_the_assumption_checks_as_the_generated_one() {
+    let (generated, declared) = (
+        SystemA::new(TARGET, Gains::PAPER).unwrap(),
+        spec("system_a.polar"),
+    );
+    let xi = [1.5, 3.0, 5.5];
+    assert_eq!(generated.g2(&xi), declared.g2(&xi));
+    assert!((generated.h1(&xi) - declared.h1(&xi)).abs() < 1e-15);
+    let (alpha, beta) = (0.3, -0.4);
+    assert!((generated.gamma_dbeta(alpha, beta) - declared.gamma_dbeta(alpha, beta)).abs() < 1e-12);
+    assert!(matches!(
+        declared.control(&[f64::NAN, 0.0, 0.0]),
+        Err(ControlError::NonFiniteState { index: 0, .. })
+    ));
+    assert!(matches!(
+        declared.control(&[1.0, TARGET[1], TARGET[2]]),
+        Err(ControlError::RhoAlphaZero)
+    ));
+}
+
+#[test]
+fn a_mistake_in_a_file_is_reported_at_its_line_and_column() {
+    let text = "struct Bad {\n    state: [xi1, xi2, xi3],\n    g1: [1, 0, 0],\n    g2: [0, 1, foo],\n    \
+                gamma: |alpha, beta| tan(beta) - tan(alpha),\n    omega: (-PI / 2, PI / 3 * 5),\n}\n";
+    let Err(errors) = declared::parse(text, "bad.polar") else {
+        panic!("accepted");
+    };
+    let lines: Vec<&str> = errors.lines().collect();
+    // both mistakes, each where it is: `foo` on line 4, the bound beyond π on line 6
+    assert!(
+        lines[0].starts_with("bad.polar:4:16: in `g2`: unknown symbol `foo`"),
+        "{errors}"
+    );
+    assert!(
+        lines.iter().any(|line| line.starts_with("bad.polar:6:")),
+        "{errors}"
+    );
+    let Err(unclosed) = declared::parse("struct A { state: [xi1", "open.polar") else {
+        panic!("accepted");
+    };
+    assert!(unclosed.starts_with("open.polar:1:"), "{unclosed}");
+}
