@@ -26,6 +26,10 @@ use controller_macros::polar_controller;
 
 pub mod plot;
 
+/// The tutorial of docs/tutorial.md, whose code this crate's doctests run.
+#[doc = include_str!("../../docs/tutorial.md")]
+pub mod tutorial {}
+
 polar_controller! {
     /// System A: the first-order chained form (eq. 52), g1 = [1, 0, 0],
     /// g2 = [0, 1, ξ1], with γ = tan β − tan α (eq. 61) on Ω = (−π/2, π/2).
