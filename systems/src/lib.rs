@@ -19,8 +19,10 @@
 
 pub mod declared;
 pub mod experiments;
+pub mod parking;
 pub mod summary;
 pub mod sweep;
+pub mod unicycle;
 
 use controller_macros::polar_controller;
 

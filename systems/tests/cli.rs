@@ -255,3 +255,63 @@ fn a_mistake_in_a_spec_file_is_shown_at_its_line_and_column() {
         stderr(&output)
     );
 }
+
+#[test]
+fn park_drives_the_robot_to_the_goal_and_draws_it() {
+    let dir = scratch("park");
+    let output = polar(&[
+        "park",
+        "--from",
+        "3,2,0",
+        "--to",
+        "0,0,0",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = stdout(&output);
+    let error: f64 = text
+        .split("final pose error ")
+        .nth(1)
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|number| number.parse().ok())
+        .unwrap_or_else(|| panic!("{text}"));
+    assert!(error < 1e-4, "{text}");
+    for file in ["path.svg", "inputs.svg"] {
+        let svg = std::fs::read_to_string(dir.join(file)).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<polyline"),
+            "{file}"
+        );
+    }
+    // the last row of the CSV is the goal
+    let csv = std::fs::read_to_string(dir.join("parking.csv")).unwrap();
+    let last: Vec<f64> = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert!(
+        last[1].abs() < 1e-4 && last[2].abs() < 1e-4 && last[3].abs() < 1e-4,
+        "{last:?}"
+    );
+}
+
+#[test]
+fn park_explains_an_infeasible_pose() {
+    let output = polar(&["park", "--from", "0,0,1.5707963267948966", "--to", "1,1,0"]);
+    assert!(!output.status.success());
+    assert!(
+        stderr(&output).contains("perpendicular to the x axis"),
+        "{}",
+        stderr(&output)
+    );
+    let output = polar(&["park", "--from", "0,0,0", "--to", "1,1,3.1"]);
+    assert!(
+        stderr(&output).contains("opposite ways"),
+        "{}",
+        stderr(&output)
+    );
+}

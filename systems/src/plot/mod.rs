@@ -1,5 +1,6 @@
 //! SVG figures of simulated runs, laid out like the paper's: the four-panel time plots
-//! (Figs 2–5, 7–10, 12–13) and the paths in ξ-space (Figs 6 and 11).
+//! (Figs 2–5, 7–10, 12–13) and the paths in ξ-space (Figs 6 and 11); the sweep's
+//! heat map; a parking robot's path and inputs.
 //!
 //! Text is written as SVG `<text>` elements and laid out with plotters' built-in size
 //! estimate, so no font file, fontconfig or C library is needed to draw a figure; the
@@ -19,6 +20,7 @@
 
 mod heatmap;
 mod panels;
+mod parking;
 mod paths;
 mod scale;
 #[cfg(test)]
@@ -32,6 +34,7 @@ use plotters::prelude::*;
 
 pub use heatmap::heatmap;
 pub use panels::four_panel;
+pub use parking::{parking_inputs, parking_path};
 pub use paths::paths;
 
 /// One colour per series, told apart in print and by most colour-blind readers.

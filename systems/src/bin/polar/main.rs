@@ -1,8 +1,9 @@
 //! `polar`: reproduce the paper's experiments, simulate one run, analyse gains, sweep a
-//! region of attraction.
+//! region of attraction, park a robot.
 
 mod analyze;
 mod args;
+mod park;
 mod reproduce;
 mod simulate;
 mod sweep;
@@ -37,6 +38,9 @@ enum Command {
     /// holds ‖x*‖ ≤ ε instead of driving it to 0, so it converges when x1 → 0 (|x1| <
     /// 1e-6) with ‖x*‖ ≤ ε in its local mode.
     Sweep(sweep::Args),
+    /// Park a differential-drive robot (a unicycle mapped to System A): its path with
+    /// the heading along the way, and its inputs v, ω, as SVG and CSV.
+    Park(park::Args),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +49,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(&args),
         Command::Analyze(args) => analyze::run(&args),
         Command::Sweep(args) => sweep::run(&args),
+        Command::Park(args) => park::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

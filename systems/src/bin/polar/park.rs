@@ -1,0 +1,75 @@
+//! `polar park`: a differential-drive robot parked by System A's controller.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use controller_core::Gains;
+use systems::parking::{Manoeuvre, Parking};
+use systems::plot;
+use systems::unicycle::Pose;
+
+use crate::args::Vector3;
+
+/// A parking manoeuvre, poses as `x,y,θ` (metres, radians).
+#[derive(clap::Args)]
+pub(crate) struct Args {
+    /// The start pose, e.g. `0,0,0`.
+    #[arg(long, allow_hyphen_values = true)]
+    from: Vector3,
+    /// The goal pose, e.g. `2,1,0.5`.
+    #[arg(long, allow_hyphen_values = true)]
+    to: Vector3,
+    /// How long to drive, s.
+    #[arg(long, default_value_t = 30.0)]
+    horizon: f64,
+    /// Where to write path.svg, inputs.svg and parking.csv.
+    #[arg(long, default_value = "parking")]
+    out: PathBuf,
+}
+
+pub(crate) fn run(args: &Args) -> Result<(), String> {
+    let pose = |Vector3([x, y, theta]): Vector3| Pose { x, y, theta };
+    let manoeuvre = Manoeuvre {
+        from: pose(args.from),
+        to: pose(args.to),
+        gains: Gains::PAPER,
+        horizon: args.horizon,
+    };
+    let parking = manoeuvre.drive().map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    let title = format!("Parking from {:?} to {:?}", args.from.0, args.to.0);
+    plot::parking_path(&args.out.join("path.svg"), &title, &parking).map_err(|e| e.to_string())?;
+    plot::parking_inputs(&args.out.join("inputs.svg"), &title, &parking)
+        .map_err(|e| e.to_string())?;
+    let csv_path = args.out.join("parking.csv");
+    std::fs::write(&csv_path, csv(&parking))
+        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    let (v, omega) = parking.peak_inputs();
+    println!(
+        "final pose error {:.2e} (max of |x − xd|, |y − yd|, |θ ⊖ θd|); within 1e-3 from {} s; \
+         max |v| = {v:.3} m/s, max |ω| = {omega:.3} rad/s; path.svg, inputs.svg and \
+         parking.csv in {}",
+        parking.final_error(),
+        parking
+            .settling_time(1e-3)
+            .map_or_else(|| "never".to_owned(), |t| format!("{t:.2}")),
+        args.out.display()
+    );
+    match parking.stopped {
+        Some(reason) => Err(format!("the run stopped early {reason}")),
+        None => Ok(()),
+    }
+}
+
+fn csv(parking: &Parking) -> String {
+    let mut text = String::from("t,x,y,theta,v,omega\n");
+    for s in &parking.steps {
+        let _ = writeln!(
+            text,
+            "{},{},{},{},{},{}",
+            s.t, s.pose.x, s.pose.y, s.pose.theta, s.velocity.v, s.velocity.omega
+        );
+    }
+    text
+}
