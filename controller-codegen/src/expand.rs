@@ -1,7 +1,7 @@
 //! Emission: the derived law as a struct, its constructor, its methods and an
 //! implementation of `controller_core::PolarSystem`.
 
-use controller_symbolic::{Emitted, Emitter, ExprId, MathPath, OpCount};
+use controller_symbolic::{Emitted, Emitter, ExprId, MathPath, OpCount, Scalar};
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -27,6 +27,8 @@ pub(crate) fn items(
     let docs = docs::law_docs(law, count);
     let accessors = accessors(law);
     let constant_count = law.constants.len();
+    let scalar = law.system.scalar.ident();
+    let (state_control, error_control) = trait_control(law, name);
     let (lo, hi) = law.system.omega;
     let (lo_cos, lo_sin, hi_cos, hi_sin) = (lo.cos(), lo.sin(), hi.cos(), hi.sin());
     let wide = hi - lo > std::f64::consts::PI;
@@ -45,7 +47,7 @@ pub(crate) fn items(
             gains: ::controller_core::Gains,
             beta0: f64,
             /// What the law computes from the target and the gains alone.
-            constants: [f64; #constant_count],
+            constants: [#scalar; #constant_count],
         }
 
         // the constants are the declaration's, evaluated: a bound of π/2 is written out
@@ -88,13 +90,13 @@ pub(crate) fn items(
             fn control(&self, xi: &[f64; 3])
                 -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
             {
-                #name::control(self, xi)
+                #state_control
             }
             #[inline]
             fn control_from_error(&self, x: &[f64; 3])
                 -> ::core::result::Result<::controller_core::Control, ::controller_core::ControlError>
             {
-                #name::control_from_error(self, x)
+                #error_control
             }
         }
     }
@@ -115,12 +117,13 @@ impl Inputs {
         }
     }
 
-    /// `let` bindings for the inputs the code `emitter` wrote uses (so no binding goes
-    /// unused).
-    fn lets(&self, emitter: &Emitter<'_>) -> TokenStream {
+    /// `let` bindings of type `scalar` for the inputs the code `emitter` wrote uses (so
+    /// no binding goes unused).
+    fn lets(&self, emitter: &Emitter<'_>, scalar: Scalar) -> TokenStream {
+        let ty = scalar.ident();
         let used = self.0.iter().filter(|(var, ..)| emitter.is_used(*var));
         let lets = used.filter_map(|(_, name, value)| {
-            value.as_ref().map(|value| quote!(let #name: f64 = #value;))
+            value.as_ref().map(|value| quote!(let #name: #ty = #value;))
         });
         lets.collect()
     }
@@ -145,19 +148,22 @@ fn components(vars: [ExprId; 3], prefix: &str, source: &TokenStream) -> Vec<Inpu
         .collect()
 }
 
-/// The state ξ of the parameter `xi`, the target ξd and the gains of `self`.
-fn state_and_parameters(law: &Law, xi: &Ident) -> Inputs {
+/// The state ξ of the parameter `xi`, the target ξd and the gains of `self`, the
+/// parameters (stored as `f64`) converted to `scalar`.
+fn state_and_parameters(law: &Law, xi: &Ident, scalar: Scalar) -> Inputs {
     let parts = &law.parts;
     let mut inputs = components(law.system.state, "xi", &quote!(#xi));
-    inputs.extend(components(
-        law.system.target,
-        "target",
-        &quote!(self.target),
-    ));
+    let mut parameters = components(law.system.target, "target", &quote!(self.target));
     for (var, name) in [(parts.k1, "k1"), (parts.k2, "k2"), (parts.c, "c")] {
         let field = Ident::new(name, Span::call_site());
-        inputs.push((var, local(name), Some(quote!(self.gains.#field))));
+        parameters.push((var, local(name), Some(quote!(self.gains.#field))));
     }
+    if scalar == Scalar::F32 {
+        for (_, _, value) in &mut parameters {
+            *value = value.take().map(|value| quote!(#value as f32));
+        }
+    }
+    inputs.extend(parameters);
     inputs.push((parts.beta0, local("beta0"), Some(quote!(self.beta0))));
     Inputs(inputs)
 }
@@ -174,7 +180,7 @@ fn body(
     let mut emitter = Emitter::new(arena, &math);
     inputs.define(&mut emitter);
     let emitted = emitter.emit(roots);
-    let lets = inputs.lets(&emitter);
+    let lets = inputs.lets(&emitter, Scalar::F64);
     let bindings = &emitted.bindings;
     let value = wrap(emitted.outputs);
     quote!(#lets #(#bindings)* #value)
@@ -200,9 +206,14 @@ fn constructor(law: &Law) -> TokenStream {
         let names: Vec<Ident> = (0..constants.len())
             .map(|i| format_ident!("constant_{}", i, span = Span::mixed_site()))
             .collect();
-        quote!(#(let #names: f64 = #constants;)* (#beta0, [#(#names),*]))
+        let stored = names.iter().map(|name| match law.system.scalar {
+            Scalar::F64 => quote!(#name),
+            Scalar::F32 => quote!(#name as f32),
+        });
+        quote!(#(let #names: f64 = #constants;)* (#beta0, [#(#stored),*]))
     });
     let count = law.constants.len();
+    let scalar = law.system.scalar.ident();
     quote! {
         /// A controller driving the system to `target` (ξd) with `gains`.
         ///
@@ -221,7 +232,7 @@ fn constructor(law: &Law) -> TokenStream {
                     );
                 }
             }
-            let (#beta0_local, #constants): (f64, [f64; #count]) = { #values };
+            let (#beta0_local, #constants): (f64, [#scalar; #count]) = { #values };
             if !Self::OMEGA.contains(#beta0_local) {
                 return ::core::result::Result::Err(
                     ::controller_core::ConfigError::Beta0OutsideOmega { beta0: #beta0_local, omega: Self::OMEGA },
@@ -244,11 +255,12 @@ enum Measured {
 
 /// The inputs of a control method: the measured vector, the target, the gains.
 fn control_inputs(law: &Law, measured: Measured, input: &Ident) -> Inputs {
+    let scalar = law.system.scalar;
     match measured {
-        Measured::State => state_and_parameters(law, input),
+        Measured::State => state_and_parameters(law, input, scalar),
         Measured::Error => {
             let mut inputs = components(law.error_vars, "x", &quote!(#input));
-            let parameters = state_and_parameters(law, input).0;
+            let parameters = state_and_parameters(law, input, scalar).0;
             inputs.extend(parameters.into_iter().skip(3));
             Inputs(inputs)
         }
@@ -277,6 +289,7 @@ fn stages<'a>(
     law_roots: &[ExprId],
 ) -> (Emitter<'a>, Emitted, Emitted) {
     let mut emitter = Emitter::new(&law.system.arena, math);
+    emitter.scalar(law.system.scalar);
     // the angles themselves are needed only to report an infeasible state: Ω and Ω′ are
     // tested on the vectors x* and g*2, without an atan2
     let roots = match measured {
@@ -304,14 +317,25 @@ fn control(law: &Law, measured: Measured) -> (TokenStream, OpCount) {
     } else {
         "x"
     });
-    let math = MathPath::default();
+    let scalar = law.system.scalar;
+    let ty = scalar.ident();
+    let math = match scalar {
+        Scalar::F64 => MathPath::default(),
+        Scalar::F32 => MathPath(quote!(::controller_core::math::f32)),
+    };
+    let path = &math.0;
+    // the error values and Ω's tests are f64
+    let widen = |value: &Ident| match scalar {
+        Scalar::F64 => quote!(#value),
+        Scalar::F32 => quote!(f64::from(#value)),
+    };
     let inputs = control_inputs(law, measured, &xi);
     let stage2 = match measured {
         Measured::State => law.from_state.law,
         Measured::Error => law.from_error.law,
     };
     let (emitter, polar, law_code) = stages(law, measured, &inputs, &math, &stage2);
-    let lets = inputs.lets(&emitter);
+    let lets = inputs.lets(&emitter, scalar);
     // the law as SymPy counts it: u1 and u2, without the values only the checks use
     let (_, polar_part, law_part) = stages(law, measured, &inputs, &math, &stage2[..2]);
     let count = polar_part.count + law_part.count;
@@ -324,6 +348,8 @@ fn control(law: &Law, measured: Measured) -> (TokenStream, OpCount) {
     let [u1, u2, h1_g11, gamma_dbeta] = &law_names;
     let error = quote!(::controller_core::ControlError);
     let [index, value, angle] = ["index", "value", "angle"].map(local);
+    let [wide_value, wide_g22, wide_g23, wide_x2, wide_x3, wide_h1_g11, wide_u1, wide_u2] =
+        [&value, g22, g23, x2, x3, h1_g11, u1, u2].map(widen);
     let (method, doc) = match measured {
         Measured::State => (
             local_method("control"),
@@ -343,44 +369,65 @@ fn control(law: &Law, measured: Measured) -> (TokenStream, OpCount) {
         /// A non-finite state, ρα = 0, β ∉ Ω, α in neither Ω nor Ω′, h1 g11 = 0,
         /// ∂γ/∂β = 0, or a non-finite result: never a NaN in place of a control.
         #[inline]
-        pub fn #method(&self, #xi: &[f64; 3])
-            -> ::core::result::Result<::controller_core::Control, #error>
+        pub fn #method(&self, #xi: &[#ty; 3])
+            -> ::core::result::Result<::controller_core::Control<#ty>, #error>
         {
             for (#index, &#value) in #xi.iter().enumerate() {
                 if !#value.is_finite() {
-                    return ::core::result::Result::Err(#error::NonFiniteState { index: #index, value: #value });
+                    return ::core::result::Result::Err(#error::NonFiniteState { index: #index, value: #wide_value });
                 }
             }
             #lets
             #(#polar_bindings)*
-            #(let #names: f64 = #polar_values;)*
+            #(let #names: #ty = #polar_values;)*
             if !(#rho_alpha > 0.0) {
                 return ::core::result::Result::Err(#error::RhoAlphaZero);
             }
-            if !Self::OMEGA_DIRECTIONS.contains([#g22, #g23]) {
-                let #angle = ::controller_core::math::atan2(#g23, #g22);
+            if !Self::OMEGA_DIRECTIONS.contains([#wide_g22, #wide_g23]) {
+                let #angle = ::controller_core::math::atan2(#wide_g23, #wide_g22);
                 return ::core::result::Result::Err(#error::BetaOutsideOmega { beta: #angle, omega: Self::OMEGA });
             }
-            if Self::OMEGA_DIRECTIONS.branch([#x2, #x3]).is_none() {
-                let #angle = ::controller_core::math::atan2(#x3, #x2);
+            if Self::OMEGA_DIRECTIONS.branch([#wide_x2, #wide_x3]).is_none() {
+                let #angle = ::controller_core::math::atan2(#wide_x3, #wide_x2);
                 return ::core::result::Result::Err(#error::AlphaOutsideDomain { alpha: #angle, omega: Self::OMEGA });
             }
-            let #cos_m: f64 = ::controller_core::math::powi(#cos_beta_alpha, self.gains.m as i32);
+            let #cos_m: #ty = #path::powi(#cos_beta_alpha, self.gains.m as i32);
             #(#law_bindings)*
-            #(let #law_names: f64 = #law_values;)*
+            #(let #law_names: #ty = #law_values;)*
             if #h1_g11 == 0.0 || !#h1_g11.is_finite() {
-                return ::core::result::Result::Err(#error::InputGainVanishes { h1_g11: #h1_g11 });
+                return ::core::result::Result::Err(#error::InputGainVanishes { h1_g11: #wide_h1_g11 });
             }
             if #gamma_dbeta == 0.0 {
                 return ::core::result::Result::Err(#error::GammaDbetaVanishes);
             }
             if !(#u1.is_finite() && #u2.is_finite()) {
-                return ::core::result::Result::Err(#error::NonFiniteControl { u1: #u1, u2: #u2 });
+                return ::core::result::Result::Err(#error::NonFiniteControl { u1: #wide_u1, u2: #wide_u2 });
             }
             ::core::result::Result::Ok(::controller_core::Control { u1: #u1, u2: #u2 })
         }
     };
     (code, count)
+}
+
+/// The bodies of the trait's `control` and `control_from_error`: the inherent methods,
+/// through `f32` where the controller computes in it.
+fn trait_control(law: &Law, name: &Ident) -> (TokenStream, TokenStream) {
+    match law.system.scalar {
+        Scalar::F64 => (
+            quote!(#name::control(self, xi)),
+            quote!(#name::control_from_error(self, x)),
+        ),
+        Scalar::F32 => {
+            let widen = quote!(|c| ::controller_core::Control {
+                u1: f64::from(c.u1),
+                u2: f64::from(c.u2)
+            });
+            (
+                quote!(#name::control(self, &xi.map(|v| v as f32)).map(#widen)),
+                quote!(#name::control_from_error(self, &x.map(|v| v as f32)).map(#widen)),
+            )
+        }
+    }
 }
 
 /// A method name, resolved at the call site (the caller calls it).
@@ -394,7 +441,12 @@ fn accessors(law: &Law) -> TokenStream {
     let parts = &law.parts;
     let system = &law.system;
     let state = |roots: &[ExprId], wrap: &dyn Fn(Vec<TokenStream>) -> TokenStream| {
-        body(law, &state_and_parameters(law, &xi), roots, wrap)
+        body(
+            law,
+            &state_and_parameters(law, &xi, Scalar::F64),
+            roots,
+            wrap,
+        )
     };
     let array = |out: Vec<TokenStream>| {
         // bound first: an array literal of long expressions trips `possible_missing_comma`

@@ -32,6 +32,8 @@ pub(crate) struct System {
     pub(crate) gamma: ExprId,
     /// Ω = (lo, hi).
     pub(crate) omega: (f64, f64),
+    /// The float type the controller computes in.
+    pub(crate) scalar: controller_symbolic::Scalar,
     /// Where the generated tests check the assumptions, if declared.
     pub(crate) check: Option<CheckRegion>,
 }
@@ -93,6 +95,7 @@ pub(crate) fn lower(spec: &Spec<'_>) -> syn::Result<System> {
         beta,
         gamma,
         omega,
+        scalar: spec.scalar,
         check: check.and_then(|(target, region)| {
             Some(CheckRegion {
                 target: lift(target)?,

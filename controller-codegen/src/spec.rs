@@ -1,13 +1,14 @@
 //! Resolving keys: the entries of a declaration into the fields of a system, each value
 //! checked for its shape (three names, three expressions, a two-argument closure, …).
 
+use controller_symbolic::Scalar;
 use syn::{Expr, ExprRange, Ident, Pat};
 
 use crate::ast::{Declaration, Entry, Value};
 use crate::errors::Errors;
 
 /// The keys of a declaration, in documentation order.
-const KEYS: [&str; 6] = ["state", "g1", "g2", "gamma", "omega", "check"];
+const KEYS: [&str; 7] = ["state", "g1", "g2", "gamma", "omega", "scalar", "check"];
 
 /// The keys of the `check` block.
 const CHECK_KEYS: [&str; 2] = ["target", "region"];
@@ -24,6 +25,8 @@ pub(crate) struct Spec<'a> {
     pub(crate) gamma: Gamma<'a>,
     /// Ω = (lo, hi) as written, and the tuple for spans.
     pub(crate) omega: ([&'a Expr; 2], &'a Expr),
+    /// The float type the controller computes in: `f64` unless declared.
+    pub(crate) scalar: Scalar,
     /// The region the generated tests sample, if declared.
     pub(crate) check: Option<Check<'a>>,
 }
@@ -64,17 +67,22 @@ pub(crate) fn resolve(decl: &Declaration) -> syn::Result<Spec<'_>> {
     let g2 = field("g2", &mut errors).and_then(|e| triple(e, &mut errors));
     let gamma = field("gamma", &mut errors).and_then(|e| gamma(e, &mut errors));
     let omega = field("omega", &mut errors).and_then(|e| omega(e, &mut errors));
+    let scalar = entries
+        .iter()
+        .find(|e| e.key == "scalar")
+        .map_or(Some(Scalar::F64), |e| scalar(e, &mut errors));
     let check = entries
         .iter()
         .find(|e| e.key == "check")
         .map(|e| check(e, &mut errors));
-    match (state, g1, g2, gamma, omega, check) {
+    match (state, g1, g2, gamma, omega, scalar, check) {
         (
             Some(state),
             Some(g1),
             Some(g2),
             Some(gamma),
             Some(omega),
+            Some(scalar),
             check @ (None | Some(Some(_))),
         ) => errors.finish(Spec {
             state,
@@ -82,6 +90,7 @@ pub(crate) fn resolve(decl: &Declaration) -> syn::Result<Spec<'_>> {
             g2,
             gamma,
             omega,
+            scalar,
             check: check.flatten(),
         }),
         _ => Err(errors
@@ -171,6 +180,26 @@ fn state_names<'a>(entry: &'a Entry, errors: &mut Errors) -> Option<[&'a Ident; 
         }
     }
     <[&Ident; 3]>::try_from(names).ok()
+}
+
+/// `scalar: f32` or `scalar: f64`.
+fn scalar(entry: &Entry, errors: &mut Errors) -> Option<Scalar> {
+    let message = "`scalar` must be `f32` or `f64`";
+    let expr = match &entry.value {
+        Value::Expr(expr) => expr,
+        Value::Block(_, span) => {
+            errors.at_span(*span, message);
+            return None;
+        }
+    };
+    match name_of(expr).map(ToString::to_string).as_deref() {
+        Some("f64") => Some(Scalar::F64),
+        Some("f32") => Some(Scalar::F32),
+        _ => {
+            errors.at(expr, message);
+            None
+        }
+    }
 }
 
 /// The identifier of a path expression that is one plain name.

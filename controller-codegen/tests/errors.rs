@@ -155,3 +155,33 @@ fn an_angle_named_like_a_target_is_rejected() {
         "xi1_d",
     );
 }
+
+#[test]
+fn a_scalar_other_than_f32_or_f64() {
+    let source = with(
+        "omega: (-PI / 2, PI / 2),",
+        "omega: (-PI / 2, PI / 2), scalar: f16,",
+    );
+    assert_error(&source, "`scalar` must be `f32` or `f64`", 7, "f16");
+}
+
+#[test]
+fn a_single_precision_declaration_expands_to_f32_code() {
+    let source = with(
+        "omega: (-PI / 2, PI / 2),",
+        "omega: (-PI / 2, PI / 2), scalar: f32,",
+    );
+    let code = try_expand(source.parse().unwrap()).unwrap().to_string();
+    let start = code.find("pub fn control (").expect("control");
+    let end = code
+        .find("pub fn control_from_error")
+        .expect("control_from_error");
+    let control = &code[start..end];
+    assert!(control.contains("xi : & [f32 ; 3]"), "{control}");
+    assert!(
+        control.contains(":: controller_core :: math :: f32 :: sqrt"),
+        "{control}"
+    );
+    assert!(control.contains("let t0 : f32"), "{control}");
+    assert!(!control.contains(": f64 ="), "{control}");
+}

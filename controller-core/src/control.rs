@@ -1,12 +1,13 @@
 //! Values a controller returns: the inputs and the polar coordinates of a state.
 
-/// The two inputs of the system, ẋ = g1 u1 + g2 u2.
+/// The two inputs of the system, ẋ = g1 u1 + g2 u2: `f64`, or `f32` from a controller
+/// declared with `scalar: f32`.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct Control {
+pub struct Control<S = f64> {
     /// Input along g1 (eq. 31).
-    pub u1: f64,
+    pub u1: S,
     /// Input along g2 (eq. 27).
-    pub u2: f64,
+    pub u2: S,
 }
 
 /// The polar representation of a state (eqs. 6–11).

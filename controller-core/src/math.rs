@@ -1,29 +1,95 @@
-//! The elementary functions generated code calls, one `f64` function each.
+//! The elementary functions generated code calls, one `f64` function each, and the same
+//! for `f32` in [`f32`](mod@f32) (a declaration with `scalar: f32`).
 //!
 //! This is the contract between `controller_symbolic::emit` and the runtime: every name
 //! the emitter can produce is defined here. With the `std` feature they forward to the
-//! inherent `f64` methods; without it, to `libm`, so generated controllers need only
-//! `core`.
+//! inherent methods; without it, to `libm`, so generated controllers need only `core`.
 
-/// Defines each function as std's method of the same meaning, or libm's function.
-macro_rules! forward {
-    ($($(#[$doc:meta])* $name:ident => $method:ident, $libm:ident;)*) => {$(
-        $(#[$doc])*
+/// Defines, for the float type `$t`, each unary function as std's method of the same
+/// meaning or libm's function, and `signum`, `atan2`, `powf`, `powi`.
+macro_rules! elementary {
+    ($t:ident, atan2: $atan2:ident, pow: $pow:ident,
+     $($(#[$doc:meta])* $name:ident => $method:ident, $libm:ident;)*) => {
+        $(
+            $(#[$doc])*
+            #[inline]
+            pub fn $name(x: $t) -> $t {
+                #[cfg(feature = "std")]
+                {
+                    x.$method()
+                }
+                #[cfg(not(feature = "std"))]
+                {
+                    libm::$libm(x)
+                }
+            }
+        )*
+
+        /// `1` for `x ≥ +0`, `−1` for `x ≤ −0`, NaN for NaN (Rust's `signum`).
         #[inline]
-        pub fn $name(x: f64) -> f64 {
+        pub fn signum(x: $t) -> $t {
+            if x.is_nan() {
+                x
+            } else if x.is_sign_negative() {
+                -1.0
+            } else {
+                1.0
+            }
+        }
+
+        /// `atan2(y, x)`: the angle of the point `(x, y)`, in `(−π, π]`.
+        #[inline]
+        pub fn atan2(y: $t, x: $t) -> $t {
             #[cfg(feature = "std")]
             {
-                x.$method()
+                y.atan2(x)
             }
             #[cfg(not(feature = "std"))]
             {
-                libm::$libm(x)
+                libm::$atan2(y, x)
             }
         }
-    )*};
+
+        /// `xʸ` for a real `y`.
+        #[inline]
+        pub fn powf(x: $t, y: $t) -> $t {
+            #[cfg(feature = "std")]
+            {
+                x.powf(y)
+            }
+            #[cfg(not(feature = "std"))]
+            {
+                libm::$pow(x, y)
+            }
+        }
+
+        /// `xⁿ` for an integer `n`, by repeated squaring; the exponents of cos^m the
+        /// paper uses, 1 and 3, straight-line (the loop's latency sits on the control's
+        /// critical path).
+        #[inline]
+        pub fn powi(x: $t, n: i32) -> $t {
+            match n {
+                1 => return x,
+                3 => return x * x * x,
+                _ => {}
+            }
+            let mut base = if n < 0 { 1.0 / x } else { x };
+            let mut exponent = n.unsigned_abs();
+            let mut result = 1.0;
+            while exponent > 0 {
+                if exponent & 1 == 1 {
+                    result *= base;
+                }
+                base *= base;
+                exponent >>= 1;
+            }
+            result
+        }
+    };
 }
 
-forward! {
+elementary! {
+    f64, atan2: atan2, pow: pow,
     /// Sine.
     sin => sin, sin;
     /// Cosine.
@@ -66,64 +132,51 @@ forward! {
     floor => floor, floor;
 }
 
-/// `1` for `x ≥ +0`, `−1` for `x ≤ −0`, NaN for NaN (Rust's `f64::signum`).
-#[inline]
-pub fn signum(x: f64) -> f64 {
-    if x.is_nan() {
-        x
-    } else if x.is_sign_negative() {
-        -1.0
-    } else {
-        1.0
+/// The same functions in single precision, for microcontroller FPUs.
+pub mod f32 {
+    elementary! {
+        f32, atan2: atan2f, pow: powf,
+        /// Sine.
+        sin => sin, sinf;
+        /// Cosine.
+        cos => cos, cosf;
+        /// Tangent.
+        tan => tan, tanf;
+        /// Arcsine.
+        asin => asin, asinf;
+        /// Arccosine.
+        acos => acos, acosf;
+        /// Arctangent, in `(−π/2, π/2)`.
+        atan => atan, atanf;
+        /// Hyperbolic sine.
+        sinh => sinh, sinhf;
+        /// Hyperbolic cosine.
+        cosh => cosh, coshf;
+        /// Hyperbolic tangent.
+        tanh => tanh, tanhf;
+        /// Inverse hyperbolic sine.
+        asinh => asinh, asinhf;
+        /// Inverse hyperbolic cosine.
+        acosh => acosh, acoshf;
+        /// Inverse hyperbolic tangent.
+        atanh => atanh, atanhf;
+        /// Exponential.
+        exp => exp, expf;
+        /// Natural logarithm.
+        ln => ln, logf;
+        /// Base-2 logarithm.
+        log2 => log2, log2f;
+        /// Base-10 logarithm.
+        log10 => log10, log10f;
+        /// Square root.
+        sqrt => sqrt, sqrtf;
+        /// Cube root.
+        cbrt => cbrt, cbrtf;
+        /// Absolute value.
+        abs => abs, fabsf;
+        /// Largest integer not above `x`.
+        floor => floor, floorf;
     }
-}
-
-/// `atan2(y, x)`: the angle of the point `(x, y)`, in `(−π, π]`.
-#[inline]
-pub fn atan2(y: f64, x: f64) -> f64 {
-    #[cfg(feature = "std")]
-    {
-        y.atan2(x)
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        libm::atan2(y, x)
-    }
-}
-
-/// `xʸ` for a real `y`.
-#[inline]
-pub fn powf(x: f64, y: f64) -> f64 {
-    #[cfg(feature = "std")]
-    {
-        x.powf(y)
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        libm::pow(x, y)
-    }
-}
-
-/// `xⁿ` for an integer `n`, by repeated squaring; the exponents of cos^m the paper uses,
-/// 1 and 3, straight-line (the loop's latency sits on the control's critical path).
-#[inline]
-pub fn powi(x: f64, n: i32) -> f64 {
-    match n {
-        1 => return x,
-        3 => return x * x * x,
-        _ => {}
-    }
-    let mut base = if n < 0 { 1.0 / x } else { x };
-    let mut exponent = n.unsigned_abs();
-    let mut result = 1.0;
-    while exponent > 0 {
-        if exponent & 1 == 1 {
-            result *= base;
-        }
-        base *= base;
-        exponent >>= 1;
-    }
-    result
 }
 
 #[cfg(test)]
@@ -141,6 +194,13 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn single_precision_matches_std() {
+        assert_eq!(super::f32::powi(1.5, 3), 1.5f32.powi(3));
+        assert_eq!(super::f32::sqrt(2.0), 2.0f32.sqrt());
+        assert_eq!(super::f32::atan2(1.0, -1.0), 1.0f32.atan2(-1.0));
     }
 
     #[test]

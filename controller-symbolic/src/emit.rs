@@ -26,6 +26,27 @@ impl Default for MathPath {
     }
 }
 
+/// The float type emitted code computes in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Scalar {
+    /// `f64`.
+    #[default]
+    F64,
+    /// `f32`: the math path must then hold `f32` functions.
+    F32,
+}
+
+impl Scalar {
+    /// The type's name.
+    pub fn ident(self) -> Ident {
+        let name = match self {
+            Scalar::F64 => "f64",
+            Scalar::F32 => "f32",
+        };
+        Ident::new(name, Span::call_site())
+    }
+}
+
 /// Emitted code for some expressions.
 #[derive(Clone, Debug)]
 pub struct Emitted {
@@ -111,6 +132,7 @@ impl<'a> Emitter<'a> {
     pub fn new(arena: &'a Arena, math: &'a MathPath) -> Self {
         let target = Tokens {
             math,
+            scalar: Scalar::F64,
             names: vec![None; arena.len()],
             used: vec![false; arena.len()],
         };
@@ -120,6 +142,12 @@ impl<'a> Emitter<'a> {
             groups: Vec::new(),
             bound: 0,
         }
+    }
+
+    /// Computes in `scalar` (`f64` unless told): bindings are of that type, literals
+    /// within its range.
+    pub fn scalar(&mut self, scalar: Scalar) {
+        self.target.scalar = scalar;
     }
 
     /// Whether the code emitted so far writes the name [`define`](Self::define) gave `id`
@@ -169,7 +197,8 @@ impl<'a> Emitter<'a> {
             let value = walker.definition(id);
             let name = Ident::new(&format!("t{}", self.bound), Span::mixed_site());
             self.bound += 1;
-            bindings.push(quote!(let #name: f64 = #value;));
+            let scalar = walker.target.scalar.ident();
+            bindings.push(quote!(let #name: #scalar = #value;));
             walker.target.names[id.index()] = Some(name.into_token_stream());
         }
         let outputs = roots
@@ -188,6 +217,7 @@ impl<'a> Emitter<'a> {
 /// Writes Rust tokens.
 struct Tokens<'a> {
     math: &'a MathPath,
+    scalar: Scalar,
     names: Vec<Option<TokenStream>>,
     /// Which names were written.
     used: Vec<bool>,
@@ -203,13 +233,13 @@ impl Target for &mut Tokens<'_> {
         }
         match arena.node(id) {
             Node::Var(symbol) => variable(arena, *symbol),
-            Node::Const(c) => literal(c.value()),
+            Node::Const(c) => literal(c.value(), self.scalar),
             _ => unreachable!("bound node {id:?} emitted before its binding"),
         }
     }
 
     fn number(&mut self, value: f64) -> TokenStream {
-        literal(value)
+        literal(value, self.scalar)
     }
 
     fn binary(&mut self, lhs: TokenStream, op: BinaryOp, rhs: TokenStream) -> TokenStream {
@@ -262,20 +292,27 @@ fn variable(arena: &Arena, symbol: Symbol) -> TokenStream {
     Ident::new(arena.name(symbol), Span::call_site()).into_token_stream()
 }
 
-/// A float literal; a negative one as `-magnitude`, which the compiler folds.
-fn literal(value: f64) -> TokenStream {
+/// A float literal; a negative one as `-magnitude`, which the compiler folds. A value
+/// beyond the range of `scalar` is its infinity.
+fn literal(value: f64, scalar: Scalar) -> TokenStream {
+    let ty = scalar.ident();
     if value.is_nan() {
-        return quote!(::core::f64::NAN);
+        return quote!(::core::#ty::NAN);
     }
-    if value.is_infinite() {
-        let infinity = quote!(::core::f64::INFINITY);
+    let beyond = scalar == Scalar::F32 && value.abs() > f64::from(f32::MAX);
+    if value.is_infinite() || beyond {
+        let infinity = quote!(::core::#ty::INFINITY);
         return if value < 0.0 {
             quote!(-#infinity)
         } else {
             infinity
         };
     }
-    let magnitude = Literal::f64_unsuffixed(value.abs());
+    // as many digits as the type holds
+    let magnitude = match scalar {
+        Scalar::F64 => Literal::f64_unsuffixed(value.abs()),
+        Scalar::F32 => Literal::f32_unsuffixed(value.abs() as f32),
+    };
     if value < 0.0 {
         quote!(-#magnitude)
     } else {

@@ -51,7 +51,7 @@ mod subst;
 pub use arena::Arena;
 pub use common::common_operands;
 pub use count::OpCount;
-pub use emit::{emit, Emitted, Emitter, MathPath};
+pub use emit::{emit, Emitted, Emitter, MathPath, Scalar};
 pub use eval::Tape;
 pub use func::{Func, Func2};
 pub use node::{ExprId, Node, Real, Symbol};

@@ -57,3 +57,30 @@ polar_controller! {
         check: { target: [3, 2, 4], region: [1..5, 2.5..6, 4.5..8] },
     }
 }
+
+polar_controller! {
+    /// System A computing in single precision, as on a microcontroller's FPU: `control`
+    /// takes and returns `f32` (the `PolarSystem` methods convert).
+    pub struct SystemA32 {
+        state: [xi1, xi2, xi3],
+        g1: [1, 0, 0],
+        g2: [0, 1, xi1],
+        gamma: |alpha, beta| tan(beta) - tan(alpha),
+        omega: (-PI / 2, PI / 2),
+        scalar: f32,
+        check: { target: [3, 2, 4], region: [1..5, 2.5..6, 4.5..8] },
+    }
+}
+
+polar_controller! {
+    /// System B computing in single precision (see [`SystemA32`]).
+    pub struct SystemB32 {
+        state: [xi1, xi2, xi3],
+        g1: [1, 0, 0],
+        g2: [0, 1, xi1.powi(2)],
+        gamma: |alpha, beta| cot(2 * beta) - cot(2 * alpha),
+        omega: (0, PI / 2),
+        scalar: f32,
+        check: { target: [3, 2, 4], region: [1..5, 2.5..6, 4.5..8] },
+    }
+}
