@@ -13,6 +13,20 @@ use crate::node::{ExprId, Node};
 use crate::Arena;
 
 impl Arena {
+    /// A node of `node`'s kind over new `children`, through the canonicalising
+    /// constructors; leaves are returned as `id`, the node they are.
+    pub(crate) fn rebuild(&mut self, id: ExprId, node: &Node, children: Vec<ExprId>) -> ExprId {
+        match *node {
+            Node::Const(_) | Node::Var(_) => id,
+            Node::Add(_) => self.sum(children),
+            Node::Mul(_) => self.product(children),
+            Node::Pow(_, n) => self.pow(children[0], n),
+            Node::Call(f, _) => self.call(f, children[0]),
+            Node::Call2(f, _) => self.call2(f, children[0], children[1]),
+            Node::Select(_) => self.select(children[0], children[1], children[2], children[3]),
+        }
+    }
+
     /// `a + b`.
     pub fn add(&mut self, a: ExprId, b: ExprId) -> ExprId {
         self.sum([a, b])

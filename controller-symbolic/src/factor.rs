@@ -43,16 +43,11 @@ impl Arena {
             .map(|&child| self.factor_memo(child, memo))
             .collect();
         let rebuilt = match node {
-            Node::Const(_) | Node::Var(_) => id,
             Node::Add(_) => {
                 let sum = self.sum(children);
                 self.factor_sum(sum)
             }
-            Node::Mul(_) => self.product(children),
-            Node::Pow(_, n) => self.pow(children[0], n),
-            Node::Call(f, _) => self.call(f, children[0]),
-            Node::Call2(f, _) => self.call2(f, children[0], children[1]),
-            Node::Select(_) => self.select(children[0], children[1], children[2], children[3]),
+            _ => self.rebuild(id, &node, children),
         };
         memo.insert(id, rebuilt);
         rebuilt

@@ -46,17 +46,11 @@ impl Arena {
             children.push(self.substitute_memo(child, pairs, memo));
         }
         let result = match node {
-            Node::Const(_) => expr,
             Node::Var(s) => pairs
                 .iter()
                 .find(|(v, _)| *v == s)
                 .map_or(expr, |&(_, r)| r),
-            Node::Add(_) => self.sum(children),
-            Node::Mul(_) => self.product(children),
-            Node::Pow(_, n) => self.pow(children[0], n),
-            Node::Call(f, _) => self.call(f, children[0]),
-            Node::Call2(f, _) => self.call2(f, children[0], children[1]),
-            Node::Select(_) => self.select(children[0], children[1], children[2], children[3]),
+            _ => self.rebuild(expr, &node, children),
         };
         memo.insert(expr, result);
         result

@@ -3,12 +3,10 @@
 //! generates for the same declaration, and the errors a file's mistakes get.
 
 use controller_core::{ControlError, Gains, PolarSystem};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
 use systems::declared::{self, Declared};
 use systems::{SystemA, SystemB};
 
-use workspace_tests::TARGET;
+use workspace_tests::{random_states, TARGET};
 
 fn spec(file: &str) -> Declared {
     let path = format!("{}/../systems/specs/{file}", env!("CARGO_MANIFEST_DIR"));
@@ -20,14 +18,11 @@ fn spec(file: &str) -> Declared {
 /// At 1000 random states where the generated law is defined (in Ω and Ω′, near the
 /// singular line too), both give the same control; the worst relative difference.
 fn agree<S: PolarSystem>(generated: &S, declared: &Declared, xi1_range: (f64, f64)) -> f64 {
-    let mut rng = StdRng::seed_from_u64(0xdec1);
     let (mut compared, mut worst) = (0, 0.0f64);
-    while compared < 1000 {
-        let xi = [
-            rng.random_range(xi1_range.0..xi1_range.1),
-            TARGET[1] + rng.random_range(-4.0..4.0),
-            TARGET[2] + rng.random_range(-4.0..4.0),
-        ];
+    for xi in random_states(0xdec1, xi1_range) {
+        if compared == 1000 {
+            break;
+        }
         let Ok(expected) = generated.control(&xi) else {
             // the same state is infeasible for both, for the same reason
             let (a, b) = (generated.control(&xi), declared.control(&xi));

@@ -4,12 +4,10 @@
 
 use controller_core::simulate::{ClosedLoop, Coordinates, Output, Rk4, Sample};
 use controller_core::{Gains, PolarSystem};
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
 use systems::experiments::XI0_OMEGA;
 use systems::{SystemA, SystemA32, SystemB, SystemB32};
 
-use workspace_tests::TARGET;
+use workspace_tests::{random_states, TARGET};
 
 /// The worst difference between the two controllers at 1000 random states where both
 /// are defined, relative to max(|u|, 1) of the `f64` one.
@@ -18,14 +16,11 @@ fn worst_difference<D: PolarSystem, S: PolarSystem>(
     single: &S,
     xi1_range: (f64, f64),
 ) -> f64 {
-    let mut rng = StdRng::seed_from_u64(0xf32);
     let (mut compared, mut worst) = (0, 0.0f64);
-    while compared < 1000 {
-        let xi = [
-            rng.random_range(xi1_range.0..xi1_range.1),
-            TARGET[1] + rng.random_range(-4.0..4.0),
-            TARGET[2] + rng.random_range(-4.0..4.0),
-        ];
+    for xi in random_states(0xf32, xi1_range) {
+        if compared == 1000 {
+            break;
+        }
         let (Ok(expected), Ok(got)) = (double.control(&xi), single.control(&xi)) else {
             continue;
         };
