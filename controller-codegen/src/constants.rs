@@ -1,5 +1,5 @@
 //! Controller constants: the parts of the law that depend on the target and the gains
-//! alone (k2/c, cot 2β0, …), computed once by `new` and read by every call.
+//! alone (1/c or k2/c, cot 2β0, …), computed once by `new` and read by every call.
 
 use controller_symbolic::{Arena, ExprId, Node};
 

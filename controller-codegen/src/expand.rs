@@ -164,7 +164,6 @@ fn state_and_parameters(law: &Law, xi: &Ident, scalar: Scalar) -> Inputs {
         }
     }
     inputs.extend(parameters);
-    inputs.push((parts.beta0, local("beta0"), Some(quote!(self.beta0))));
     Inputs(inputs)
 }
 

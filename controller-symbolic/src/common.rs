@@ -43,9 +43,13 @@ pub fn common_operands(arena: &mut Arena, roots: &[ExprId], available: &[ExprId]
         .filter(|id| !stop.contains(id))
         .filter_map(|&id| operands_of(arena, id))
         .collect();
+    // a seed stands for exactly its operands: not one with a constant of its own
     let mut seeds: Vec<Operands> = available
         .iter()
         .filter_map(|&id| operands_of(arena, id))
+        .filter(|seed| {
+            seed.members.len() >= 2 && seed.members.len() == arena.node(seed.owner).children().len()
+        })
         .collect();
     seeds.sort_by_key(|seed| std::cmp::Reverse(seed.members.len()));
     for seed in &seeds {

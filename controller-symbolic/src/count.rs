@@ -6,7 +6,7 @@ use std::ops::Add;
 use crate::form::Precedence;
 use crate::node::ExprId;
 use crate::render::{BinaryOp, Target, Walker};
-use crate::schedule::{Binding, Schedule};
+use crate::schedule::{live_bindings, Binding, Schedule};
 use crate::Arena;
 
 /// The floating-point operations of the code [`emit`](crate::emit()) writes for some
@@ -45,7 +45,7 @@ impl OpCount {
     /// The count for the code emitted for `roots`.
     pub fn of(arena: &Arena, roots: &[ExprId]) -> OpCount {
         let schedule = Schedule::new(arena, roots, Binding::Shared);
-        count_schedule(arena, &schedule, roots)
+        count_schedule(arena, &schedule, roots, false)
     }
 
     /// All operations together.
@@ -54,21 +54,39 @@ impl OpCount {
     }
 }
 
-/// The count of the code a schedule writes for `roots`: its bindings and its outputs.
-pub(crate) fn count_schedule(arena: &Arena, schedule: &Schedule, roots: &[ExprId]) -> OpCount {
+/// The count of the code a schedule writes for `roots`: its outputs and the bindings
+/// they need (all of them with `keep_all`, where a later stage may need any).
+pub(crate) fn count_schedule(
+    arena: &Arena,
+    schedule: &Schedule,
+    roots: &[ExprId],
+    keep_all: bool,
+) -> OpCount {
     let mut walker = Walker {
         arena,
         schedule,
-        target: Counter,
+        target: Counter::default(),
     };
-    let bound: OpCount = schedule
-        .bound_nodes()
-        .map(|id| walker.definition(id))
-        .fold(OpCount::default(), Add::add);
-    roots
+    let mut bindings = Vec::new();
+    for id in schedule.bound_nodes() {
+        let count = walker.definition(id);
+        bindings.push((id, count, core::mem::take(&mut walker.target.trace)));
+    }
+    let outputs = roots
         .iter()
         .map(|&root| walker.reference(root, Precedence::Sum))
-        .fold(bound, Add::add)
+        .fold(OpCount::default(), Add::add);
+    let output_refs = core::mem::take(&mut walker.target.trace);
+    let live = live_bindings(
+        bindings.iter().map(|(id, _, refs)| (*id, refs.as_slice())),
+        &output_refs,
+        keep_all,
+    );
+    bindings
+        .iter()
+        .filter(|(id, ..)| live.contains(id))
+        .map(|(_, count, _)| *count)
+        .fold(outputs, Add::add)
 }
 
 impl Add for OpCount {
@@ -106,8 +124,11 @@ impl fmt::Display for OpCount {
     }
 }
 
-/// Counts instead of writing.
-struct Counter;
+/// Counts instead of writing, and notes the names written.
+#[derive(Default)]
+struct Counter {
+    trace: Vec<ExprId>,
+}
 
 impl Counter {
     fn one(op: BinaryOp) -> OpCount {
@@ -124,7 +145,8 @@ impl Counter {
 impl Target for Counter {
     type Out = OpCount;
 
-    fn named(&mut self, _: &Arena, _: ExprId) -> OpCount {
+    fn named(&mut self, _: &Arena, id: ExprId) -> OpCount {
+        self.trace.push(id);
         OpCount::default()
     }
 

@@ -7,7 +7,7 @@ use crate::count::{count_schedule, OpCount};
 use crate::form::Precedence;
 use crate::node::{ExprId, Node, Symbol};
 use crate::render::{BinaryOp, Target, Walker};
-use crate::schedule::{Binding, Schedule};
+use crate::schedule::{live_bindings, Binding, Schedule};
 use crate::Arena;
 
 /// The module path emitted math calls go through, e.g. `::controller_core::math`.
@@ -135,6 +135,7 @@ impl<'a> Emitter<'a> {
             scalar: Scalar::F64,
             names: vec![None; arena.len()],
             used: vec![false; arena.len()],
+            trace: Vec::new(),
         };
         Emitter {
             arena,
@@ -192,20 +193,40 @@ impl<'a> Emitter<'a> {
             schedule: &schedule,
             target: &mut self.target,
         };
-        let mut bindings = Vec::new();
+        // each binding with the names it writes, so that one no output needs is dropped
+        // (a reciprocal a product divides by instead)
+        let mut written = Vec::new();
         for id in schedule.bound_nodes() {
             let value = walker.definition(id);
+            let refs = core::mem::take(&mut walker.target.trace);
             let name = Ident::new(&format!("t{}", self.bound), Span::mixed_site());
             self.bound += 1;
             let scalar = walker.target.scalar.ident();
-            bindings.push(quote!(let #name: #scalar = #value;));
+            written.push((id, quote!(let #name: #scalar = #value;), refs));
             walker.target.names[id.index()] = Some(name.into_token_stream());
         }
         let outputs = roots
             .iter()
             .map(|&root| walker.reference(root, Precedence::Sum))
             .collect();
-        let count = count_schedule(self.arena, &schedule, roots);
+        let output_refs = core::mem::take(&mut walker.target.trace);
+        let live = live_bindings(
+            written.iter().map(|(id, _, refs)| (*id, refs.as_slice())),
+            &output_refs,
+            !later.is_empty(),
+        );
+        let mut bindings = Vec::new();
+        for (id, binding, _) in written {
+            if live.contains(&id) {
+                bindings.push(binding);
+            } else {
+                self.target.names[id.index()] = None;
+            }
+        }
+        for id in &live {
+            self.target.used[id.index()] = true;
+        }
+        let count = count_schedule(self.arena, &schedule, roots, !later.is_empty());
         Emitted {
             bindings,
             outputs,
@@ -219,8 +240,10 @@ struct Tokens<'a> {
     math: &'a MathPath,
     scalar: Scalar,
     names: Vec<Option<TokenStream>>,
-    /// Which names were written.
+    /// Which names the emitted code writes.
     used: Vec<bool>,
+    /// The names written since last taken.
+    trace: Vec<ExprId>,
 }
 
 impl Target for &mut Tokens<'_> {
@@ -228,7 +251,7 @@ impl Target for &mut Tokens<'_> {
 
     fn named(&mut self, arena: &Arena, id: ExprId) -> TokenStream {
         if let Some(name) = &self.names[id.index()] {
-            self.used[id.index()] = true;
+            self.trace.push(id);
             return name.clone();
         }
         match arena.node(id) {

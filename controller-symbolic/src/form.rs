@@ -3,7 +3,7 @@
 
 use crate::func::Func;
 use crate::node::{ExprId, Node};
-use crate::schedule::Schedule;
+use crate::schedule::{is_leaf, Schedule};
 use crate::Arena;
 
 /// A node in written form.
@@ -157,6 +157,8 @@ fn lower_product(arena: &Arena, schedule: &Schedule, c: f64, factors: &[ExprId])
     Form::Product(numerator, denominator)
 }
 
+/// One factor of a product into its numerator or denominator; where the product
+/// `divides`, a named reciprocal or quotient (see [`quotient_of_names`]) is written out.
 fn write_factor(
     arena: &Arena,
     schedule: &Schedule,
@@ -166,10 +168,12 @@ fn write_factor(
     denominator: &mut Vec<Form>,
 ) {
     match *arena.node(factor) {
-        Node::Pow(base, n)
-            if divides && n < 0 && schedule.is_opaque(factor) && schedule.is_named(arena, base) =>
+        Node::Pow(base, -1)
+            if divides
+                && schedule.is_opaque(factor)
+                && divisor(arena, schedule, base, schedule.is_known(factor)) =>
         {
-            denominator.push(positive_power(base, n.unsigned_abs()));
+            denominator.push(Form::Ref(base));
         }
         Node::Pow(..) if !schedule.is_opaque(factor) => {
             let (base, n) = schedule.power(arena, factor);
@@ -193,15 +197,31 @@ fn write_factor(
     }
 }
 
-/// Whether the product `id` divides and is written with names alone (so writing it out
-/// computes nothing twice): names, reciprocals of names, and such products.
+/// Whether `base` may be divided by in place of its reciprocal: it has a name, one from
+/// an earlier stage if the reciprocal is from there (so nothing of this stage is written
+/// before its binding).
+fn divisor(arena: &Arena, schedule: &Schedule, base: ExprId, from_earlier: bool) -> bool {
+    if from_earlier {
+        schedule.is_known(base) || is_leaf(arena.node(base))
+    } else {
+        schedule.is_named(arena, base)
+    }
+}
+
+/// Whether the named product `id` divides and can be written out with names alone, so
+/// that writing it computes nothing twice: of this stage, a product of names, reciprocals
+/// of names and such products; of an earlier stage (or a caller's definition, such as a
+/// constant computed once), only a product of reciprocals of earlier names.
 fn quotient_of_names(arena: &Arena, schedule: &Schedule, id: ExprId) -> bool {
+    let earlier = schedule.is_known(id);
     let operands = schedule.operands(arena, id);
     let named = |operand: ExprId| match *arena.node(operand) {
         Node::Const(_) => false,
-        Node::Pow(base, n) => n == -1 && schedule.is_named(arena, base),
-        Node::Mul(_) => schedule.is_opaque(operand) && quotient_of_names(arena, schedule, operand),
-        _ => schedule.is_named(arena, operand),
+        Node::Pow(base, -1) => divisor(arena, schedule, base, earlier),
+        Node::Mul(_) if !earlier => {
+            schedule.is_opaque(operand) && quotient_of_names(arena, schedule, operand)
+        }
+        _ => !earlier && schedule.is_named(arena, operand),
     };
     let divides = |operand: &ExprId| match *arena.node(*operand) {
         Node::Pow(_, n) => n < 0,

@@ -1,6 +1,6 @@
 //! Which nodes of a DAG are bound to a name when it is written out.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use crate::node::{ExprId, Node};
 use crate::Arena;
@@ -106,6 +106,11 @@ impl Schedule {
         self.bound[id.index()]
     }
 
+    /// Whether `id` is known from before: an earlier stage's binding or a caller's name.
+    pub(crate) fn is_known(&self, id: ExprId) -> bool {
+        self.known.get(id.index()).copied().unwrap_or(false)
+    }
+
     /// Whether `id` is written by a name of its own: bound here or known from before.
     pub(crate) fn is_opaque(&self, id: ExprId) -> bool {
         self.bound[id.index()] || self.known[id.index()]
@@ -120,6 +125,27 @@ impl Schedule {
     pub(crate) fn bound_nodes(&self) -> impl Iterator<Item = ExprId> + '_ {
         self.order.iter().copied().filter(|id| self.is_bound(*id))
     }
+}
+
+/// The bindings the outputs need: those `output_refs` names, and, from the last binding
+/// back, those a needed one names (`bindings` gives each bound node with the names its
+/// definition writes, in order). With `keep_all`, every binding (a later stage may write
+/// any of them).
+pub(crate) fn live_bindings<'a>(
+    bindings: impl DoubleEndedIterator<Item = (ExprId, &'a [ExprId])> + Clone,
+    output_refs: &[ExprId],
+    keep_all: bool,
+) -> HashSet<ExprId> {
+    let mut live: HashSet<ExprId> = output_refs.iter().copied().collect();
+    if keep_all {
+        live.extend(bindings.clone().map(|(id, _)| id));
+    }
+    for (id, refs) in bindings.rev() {
+        if live.contains(&id) {
+            live.extend(refs.iter().copied());
+        }
+    }
+    live
 }
 
 /// Whether a node is written as itself (a name or a literal), never bound.
@@ -157,7 +183,7 @@ fn count_uses(
 }
 
 /// For each sum (product) of `order`, the groups that stand for some of its operands,
-/// taken greedily: the largest first, of two as large the known one. A group is
+/// taken greedily: the largest first and, between two as large, a known one. A group is
 /// an earlier sum (product) of `order` whose operands are all among its own — `a + b + c`
 /// is written `t + c` when `t = a + b` is computed anyway — or one of `extra`. A group
 /// with a constant fits only a node with the same constant, which it then carries.
@@ -193,7 +219,7 @@ fn regroup(
         let kind = core::mem::discriminant(arena.node(id));
         let mut rest = operands.to_vec();
         let mut taken = Vec::new();
-        // an earlier node of `order`, so that id order stays an order of dependence
+        // an earlier node of `order`: a later one may be built from this one
         let earlier = groups.iter().filter(|(other, _)| *other < id);
         loop {
             let fits = |&&(other, members): &&(ExprId, &[ExprId])| {
@@ -273,7 +299,12 @@ fn earlier_power(arena: &Arena, order: &[ExprId], known: &[bool], id: ExprId) ->
         .take_while(|other| *other < id)
         .chain(known_nodes)
         .filter_map(|other| match *arena.node(other) {
-            Node::Pow(b, m) if b == base && m.abs() > 1 && m != n && n % m == 0 => Some((other, m)),
+            // bⁿ = (bᵐ)^(n/m), a division only where bⁿ divides anyway
+            Node::Pow(b, m)
+                if b == base && m.abs() > 1 && m != n && n % m == 0 && (n < 0 || m > 0) =>
+            {
+                Some((other, m))
+            }
             _ => None,
         })
         .max_by_key(|(_, m)| m.abs())

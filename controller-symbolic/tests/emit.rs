@@ -394,3 +394,26 @@ fn a_node_an_earlier_and_a_later_stage_share_is_bound_in_the_earlier() {
     assert_eq!(stage1.bindings.len(), 1, "{text}");
     assert_eq!(stage2.count.calls, 1, "exp only: {text}");
 }
+
+#[test]
+fn a_reciprocal_only_divided_by_is_not_bound() {
+    let mut arena = Arena::new();
+    let [a, b, x, y, z] = ["a", "b", "x", "y", "z"].map(|name| arena.var(name));
+    // 1/x is shared, but each product divides anyway: a / (x · y), b / (x · z)
+    let (rx, ry, rz) = (arena.pow(x, -1), arena.pow(y, -1), arena.pow(z, -1));
+    let roots = [arena.product([a, rx, ry]), arena.product([b, rx, rz])];
+    let emitted = emit(&arena, &roots, &MathPath(quote!(f64)));
+    let text = code(&emitted);
+    assert!(!text.contains("1.0 /"), "a dead reciprocal: {text}");
+    assert_eq!(emitted.count.div, 2, "{text}");
+    for point in [[0.3, 0.4, 1.2, 0.5, -0.7], [1.5, -0.2, 2.0, -0.9, 0.3]] {
+        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
+        let via_code = evaluate_emitted(&emitted, &["a", "b", "x", "y", "z"], &point);
+        for (p, q) in direct.iter().zip(&via_code) {
+            assert!(
+                (p - q).abs() <= 1e-12 * p.abs().max(1.0),
+                "{p} vs {q}: {text}"
+            );
+        }
+    }
+}

@@ -2,6 +2,8 @@
 //! derived and evaluated by the expression engine's interpreter, so a new system can be
 //! explored without recompiling (`polar simulate --spec FILE`).
 
+use std::sync::Mutex;
+
 use controller_codegen::interpret::Interpreter;
 use controller_core::angle::{Directions, Omega};
 use controller_core::{ConfigError, Control, ControlError, Gains, Polar, PolarSystem};
@@ -29,8 +31,24 @@ pub fn parse(text: &str, origin: &str) -> Result<Interpreter, String> {
     })
 }
 
+/// `name` as a `&'static str`, as the trait names a system: each distinct name is stored
+/// once for the program's life, however many controllers are built.
+fn static_name(name: &str) -> &'static str {
+    static NAMES: Mutex<Vec<&'static str>> = Mutex::new(Vec::new());
+    let mut names = NAMES
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    if let Some(&known) = names.iter().find(|&&known| known == name) {
+        return known;
+    }
+    let stored: &'static str = Box::leak(name.to_owned().into_boxed_str());
+    names.push(stored);
+    stored
+}
+
 /// A declared system with a target and gains: a [`PolarSystem`] whose law is interpreted,
-/// with the same feasibility checks as the generated `control`.
+/// with the same feasibility checks as the generated `control`. Its `control_from_error`
+/// is the trait's: ξ = x + ξd, then `control` (the interpreter has the law in ξ only).
 pub struct Declared {
     law: Interpreter,
     name: &'static str,
@@ -59,8 +77,7 @@ impl Declared {
         if !omega.contains(beta0) {
             return Err(ConfigError::Beta0OutsideOmega { beta0, omega });
         }
-        // the trait names a system by a `&'static str`: one small string per declaration read
-        let name = Box::leak(law.name().to_owned().into_boxed_str());
+        let name = static_name(law.name());
         Ok(Declared {
             law,
             name,
