@@ -37,6 +37,9 @@ pub struct Interpreter {
     fields: Tape,
     /// γ, ∂γ/∂α, ∂γ/∂β and s/γ from α and β.
     angles: Tape,
+    /// From the error x, ξd, the gains and cos^m: ρα, ρβ, cos(β − α), x2, x3, g22, g23,
+    /// then u1, u2, h1 g11, ∂γ/∂β (`control_from_error`'s roots).
+    from_error: Tape,
     /// u1, u2 from ξ, ξd, the gains, β0, cos^m(β − α) and the polar coordinates.
     law: Tape,
     /// β0 from ξd.
@@ -55,6 +58,7 @@ struct Slots {
     cos_m: usize,
     alpha: usize,
     beta: usize,
+    error: [usize; 3],
 }
 
 impl Interpreter {
@@ -100,6 +104,7 @@ impl Interpreter {
             polar: Tape::new(arena, &polar),
             fields: Tape::new(arena, &fields),
             angles: Tape::new(arena, &angles),
+            from_error: Tape::new(arena, &law.from_error.roots()),
             law: Tape::new(arena, &[law.control.u1, law.control.u2]),
             beta0: Tape::new(arena, &[parts.beta0_at_target]),
             slots: Slots {
@@ -110,6 +115,7 @@ impl Interpreter {
                 cos_m: slot(parts.cos_m),
                 alpha: slot(system.alpha),
                 beta: slot(system.beta),
+                error: law.error_vars.map(slot),
             },
             symbols: arena.symbol_count(),
             omega: law.system.omega,
@@ -175,6 +181,25 @@ impl Interpreter {
         env[self.slots.cos_m] = cos_beta_alpha.powi(gains[2] as i32);
         let out = self.law.eval(&env);
         [out[0], out[1]]
+    }
+
+    /// From the error x = ξ − ξd itself, with no cancellation: `[ρα, ρβ, cos(β − α), x2,
+    /// x3, g22, g23, u1, u2, h1 g11, ∂γ/∂β]`, unchecked (see [`control`](Self::control)).
+    pub fn control_from_error(
+        &self,
+        x: &[f64; 3],
+        target: &[f64; 3],
+        gains: [f64; 4],
+        beta0: f64,
+    ) -> [f64; 11] {
+        let mut env = self.environment(&[0.0; 3], target, gains, beta0);
+        for (slot, value) in self.slots.error.iter().zip(x) {
+            env[*slot] = *value;
+        }
+        // cos^m from cos(β − α), the third value, which does not depend on it
+        env[self.slots.cos_m] = self.from_error.eval(&env)[2].powi(gains[2] as i32);
+        let out = self.from_error.eval(&env);
+        core::array::from_fn(|i| out[i])
     }
 
     fn environment(

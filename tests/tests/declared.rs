@@ -34,7 +34,16 @@ fn agree<S: PolarSystem>(generated: &S, declared: &Declared, xi1_range: (f64, f6
             continue;
         };
         let got = declared.control(&xi).expect("feasible for both");
-        for (a, b) in [(expected.u1, got.u1), (expected.u2, got.u2)] {
+        // and from the error x itself, as `control_from_error`
+        let x = [xi[0] - TARGET[0], xi[1] - TARGET[1], xi[2] - TARGET[2]];
+        let expected_x = generated.control_from_error(&x).expect("feasible");
+        let got_x = declared.control_from_error(&x).expect("feasible for both");
+        for (a, b) in [
+            (expected.u1, got.u1),
+            (expected.u2, got.u2),
+            (expected_x.u1, got_x.u1),
+            (expected_x.u2, got_x.u2),
+        ] {
             let scale = a.abs().max(1.0);
             assert!((a - b).abs() <= 1e-12 * scale, "at {xi:?}: {a} vs {b}");
             worst = worst.max((a - b).abs() / scale);
