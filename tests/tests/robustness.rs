@@ -7,7 +7,7 @@ use controller_core::hybrid::{Hybrid, Mode};
 use controller_core::simulate::ClosedLoop;
 use controller_core::{Control, ControlError, Gains, PolarSystem};
 use proptest::prelude::*;
-use systems::{SystemA, SystemB};
+use systems::{SystemA, SystemA32, SystemB, SystemB32};
 
 const TARGET: [f64; 3] = [3.0, 2.0, 4.0];
 const CASES: u32 = 100_000;
@@ -105,6 +105,16 @@ proptest! {
     fn system_b_always_answers(kind in kind(), xi in [component(), component(), component()], k in -60..20i32) {
         let system = SystemB::new(TARGET, Gains::PAPER).unwrap();
         assert_every_law_answers(&system, state(&system, kind, xi, k));
+    }
+
+    /// The single-precision controllers too: f32 overflows where f64 does not (a state
+    /// of 1e39 is infinite in f32), and must still answer with a control or an error.
+    #[test]
+    fn single_precision_systems_always_answer(kind in kind(), xi in [component(), component(), component()], k in -60..20i32) {
+        let a = SystemA32::new(TARGET, Gains::PAPER).unwrap();
+        assert_every_law_answers(&a, state(&a, kind, xi, k));
+        let b = SystemB32::new(TARGET, Gains::PAPER).unwrap();
+        assert_every_law_answers(&b, state(&b, kind, xi, k));
     }
 }
 
