@@ -13,26 +13,11 @@ pub(crate) fn controller_constants(
     is_parameter: impl Fn(ExprId) -> bool,
 ) -> Vec<ExprId> {
     let order = arena.reachable(roots);
-    let mut fixed = vec![false; order.last().map_or(0, |id| id.index() + 1)];
-    for &id in &order {
-        fixed[id.index()] = match arena.node(id) {
-            Node::Const(_) => true,
-            Node::Var(_) => is_parameter(id),
-            node => node.children().iter().all(|child| fixed[child.index()]),
-        };
-    }
-    let compound = |arena: &Arena, id: ExprId| match arena.node(id) {
-        Node::Const(_) | Node::Var(_) => false,
-        // −d costs nothing where it is written: as a subtraction
-        Node::Mul(operands) => {
-            !(operands.len() == 2 && arena.as_constant(operands[0]) == Some(-1.0))
-        }
-        _ => true,
-    };
+    let fixed = fixed_nodes(arena, &order, is_parameter);
     let mut constants: Vec<ExprId> = roots
         .iter()
         .copied()
-        .filter(|&root| fixed[root.index()] && compound(arena, root))
+        .filter(|&root| fixed[root.index()] && worth_storing(arena, root))
         .collect();
     for &id in order.iter().filter(|id| !fixed[id.index()]) {
         let node = arena.node(id).clone();
@@ -42,27 +27,64 @@ pub(crate) fn controller_constants(
             .copied()
             .filter(|&child| fixed[child.index()] && arena.as_constant(child).is_none())
             .collect();
-        match node {
+        let group = match node {
             Node::Add(_) | Node::Mul(_) if parameters.len() >= 2 => {
-                let group = match node {
-                    Node::Add(_) => arena.sum(parameters.iter().copied()),
-                    _ => arena.product(parameters.iter().copied()),
-                };
-                // usable only as exactly these operands (see `Emitter::share`)
-                let mut operands = arena.node(group).children().to_vec();
-                operands.sort_unstable();
-                let mut wanted = parameters.clone();
-                wanted.sort_unstable();
-                if operands == wanted {
-                    constants.push(group);
-                } else {
-                    constants.extend(parameters.into_iter().filter(|&p| compound(arena, p)));
-                }
+                group_of(arena, matches!(node, Node::Add(_)), &parameters)
             }
-            _ => constants.extend(parameters.into_iter().filter(|&p| compound(arena, p))),
+            _ => None,
+        };
+        match group {
+            Some(group) => constants.push(group),
+            None => constants.extend(parameters.into_iter().filter(|&p| worth_storing(arena, p))),
         }
     }
     constants.sort_unstable();
     constants.dedup();
     constants
+}
+
+/// For each node of `order` (children first), whether it depends on parameters and
+/// constants alone.
+fn fixed_nodes(
+    arena: &Arena,
+    order: &[ExprId],
+    is_parameter: impl Fn(ExprId) -> bool,
+) -> Vec<bool> {
+    let mut fixed = vec![false; order.last().map_or(0, |id| id.index() + 1)];
+    for &id in order {
+        fixed[id.index()] = match arena.node(id) {
+            Node::Const(_) => true,
+            Node::Var(_) => is_parameter(id),
+            node => node.children().iter().all(|child| fixed[child.index()]),
+        };
+    }
+    fixed
+}
+
+/// The sum (product) of `operands`, if the constructors keep it as exactly those
+/// operands: only then can a node with them among its own be written with it (see
+/// `Emitter::share`).
+fn group_of(arena: &mut Arena, is_sum: bool, operands: &[ExprId]) -> Option<ExprId> {
+    let group = if is_sum {
+        arena.sum(operands.iter().copied())
+    } else {
+        arena.product(operands.iter().copied())
+    };
+    let mut built = arena.node(group).children().to_vec();
+    built.sort_unstable();
+    let mut wanted = operands.to_vec();
+    wanted.sort_unstable();
+    (built == wanted).then_some(group)
+}
+
+/// Whether a fixed node costs something per call: not a leaf, nor a negated one (−d is
+/// written as a subtraction, for nothing).
+fn worth_storing(arena: &Arena, id: ExprId) -> bool {
+    match arena.node(id) {
+        Node::Const(_) | Node::Var(_) => false,
+        Node::Mul(operands) => {
+            !(operands.len() == 2 && arena.as_constant(operands[0]) == Some(-1.0))
+        }
+        _ => true,
+    }
 }
