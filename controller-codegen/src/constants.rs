@@ -29,7 +29,7 @@ pub(crate) fn controller_constants(
             .collect();
         let group = match node {
             Node::Add(_) | Node::Mul(_) if parameters.len() >= 2 => {
-                group_of(arena, matches!(node, Node::Add(_)), &parameters)
+                arena.group(matches!(node, Node::Add(_)), &parameters)
             }
             _ => None,
         };
@@ -59,22 +59,6 @@ fn fixed_nodes(
         };
     }
     fixed
-}
-
-/// The sum (product) of `operands`, if the constructors keep it as exactly those
-/// operands: only then can a node with them among its own be written with it (see
-/// `Emitter::share`).
-fn group_of(arena: &mut Arena, is_sum: bool, operands: &[ExprId]) -> Option<ExprId> {
-    let group = if is_sum {
-        arena.sum(operands.iter().copied())
-    } else {
-        arena.product(operands.iter().copied())
-    };
-    let mut built = arena.node(group).children().to_vec();
-    built.sort_unstable();
-    let mut wanted = operands.to_vec();
-    wanted.sort_unstable();
-    (built == wanted).then_some(group)
 }
 
 /// Whether a fixed node costs something per call: not a leaf, nor a negated one (−d is

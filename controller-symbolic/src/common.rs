@@ -65,18 +65,13 @@ pub fn common_operands(arena: &mut Arena, roots: &[ExprId], available: &[ExprId]
             break;
         }
         budget -= 1;
-        let group = if is_sum {
-            arena.sum(members.iter().copied())
-        } else {
-            arena.product(members.iter().copied())
-        };
-        // the constructors may simplify; a group must be exactly these operands
-        let mut operands = arena.node(group).children().to_vec();
-        operands.sort_unstable();
-        if operands != members || substitute(&mut sets, is_sum, &members, group) == 0 {
+        let Some(group) = arena
+            .group(is_sum, &members)
+            .filter(|&group| substitute(&mut sets, is_sum, &members, group) > 0)
+        else {
             rejected.insert(members);
             continue;
-        }
+        };
         if !sets.iter().any(|set| set.owner == group) {
             sets.push(Operands {
                 is_sum,
@@ -87,6 +82,24 @@ pub fn common_operands(arena: &mut Arena, roots: &[ExprId], available: &[ExprId]
         groups.push(group);
     }
     groups
+}
+
+impl Arena {
+    /// The sum (`is_sum`) or product of `operands`, if the constructors keep it as
+    /// exactly those operands (they may simplify): only such a node can stand for them
+    /// in a larger sum or product (see [`Emitter::share`](crate::Emitter::share)).
+    pub fn group(&mut self, is_sum: bool, operands: &[ExprId]) -> Option<ExprId> {
+        let group = if is_sum {
+            self.sum(operands.iter().copied())
+        } else {
+            self.product(operands.iter().copied())
+        };
+        let mut built = self.node(group).children().to_vec();
+        built.sort_unstable();
+        let mut wanted = operands.to_vec();
+        wanted.sort_unstable();
+        (built == wanted).then_some(group)
+    }
 }
 
 /// The non-constant operands of `id`, if it is a sum or a product.
