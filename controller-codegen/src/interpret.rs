@@ -37,9 +37,11 @@ pub struct Interpreter {
     fields: Tape,
     /// γ, ∂γ/∂α, ∂γ/∂β and s/γ from α and β.
     angles: Tape,
-    /// From the error x, ξd, the gains and cos^m: ρα, ρβ, cos(β − α), x2, x3, g22, g23,
-    /// then u1, u2, h1 g11, ∂γ/∂β (`control_from_error`'s roots).
-    from_error: Tape,
+    /// From the error x and ξd: ρα, ρβ, cos(β − α), x2, x3, g22, g23 (the polar stage of
+    /// `control_from_error`).
+    error_polar: Tape,
+    /// From x, ξd, the gains and cos^m: u1, u2, h1 g11, ∂γ/∂β.
+    error_law: Tape,
     /// u1, u2 from ξ, ξd, the gains, β0, cos^m(β − α) and the polar coordinates.
     law: Tape,
     /// β0 from ξd.
@@ -104,7 +106,8 @@ impl Interpreter {
             polar: Tape::new(arena, &polar),
             fields: Tape::new(arena, &fields),
             angles: Tape::new(arena, &angles),
-            from_error: Tape::new(arena, &law.from_error.roots()),
+            error_polar: Tape::new(arena, &law.from_error.polar),
+            error_law: Tape::new(arena, &law.from_error.law),
             law: Tape::new(arena, &[law.control.u1, law.control.u2]),
             beta0: Tape::new(arena, &[parts.beta0_at_target]),
             slots: Slots {
@@ -196,10 +199,10 @@ impl Interpreter {
         for (slot, value) in self.slots.error.iter().zip(x) {
             env[*slot] = *value;
         }
-        // cos^m from cos(β − α), the third value, which does not depend on it
-        env[self.slots.cos_m] = self.from_error.eval(&env)[2].powi(gains[2] as i32);
-        let out = self.from_error.eval(&env);
-        core::array::from_fn(|i| out[i])
+        let polar = self.error_polar.eval(&env);
+        env[self.slots.cos_m] = polar[2].powi(gains[2] as i32);
+        let law = self.error_law.eval(&env);
+        core::array::from_fn(|i| if i < 7 { polar[i] } else { law[i - 7] })
     }
 
     fn environment(
