@@ -163,6 +163,27 @@ fn evaluate_emitted(emitted: &Emitted, names: &[&str], point: &[f64]) -> Vec<f64
         .collect()
 }
 
+/// The emitted code's outputs equal the DAG's roots at every point, to 1e-12 relative.
+fn assert_computes_the_dag<const N: usize>(
+    arena: &Arena,
+    roots: &[ExprId],
+    emitted: &Emitted,
+    names: &[&str],
+    points: &[[f64; N]],
+) {
+    for point in points {
+        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, point)).collect();
+        let via_code = evaluate_emitted(emitted, names, point);
+        for (a, b) in direct.iter().zip(&via_code) {
+            assert!(
+                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
+                "{a} vs {b}: {}",
+                code(emitted)
+            );
+        }
+    }
+}
+
 #[test]
 fn emitted_code_computes_what_the_dag_computes() {
     let mut arena = Arena::new();
@@ -178,17 +199,13 @@ fn emitted_code_computes_what_the_dag_computes() {
     let nested = arena.sub(difference, first);
     let roots = [first, nested, difference];
     let emitted = emit(&arena, &roots, &MathPath(quote!(f64)));
-    for point in [[0.3, 0.4], [1.5, -0.2], [-0.7, 2.0]] {
-        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
-        let via_code = evaluate_emitted(&emitted, &["x", "y"], &point);
-        for (a, b) in direct.iter().zip(&via_code) {
-            assert!(
-                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
-                "{a} vs {b}: {}",
-                code(&emitted)
-            );
-        }
-    }
+    assert_computes_the_dag(
+        &arena,
+        &roots,
+        &emitted,
+        &["x", "y"],
+        &[[0.3, 0.4], [1.5, -0.2], [-0.7, 2.0]],
+    );
 }
 
 #[test]
@@ -289,16 +306,13 @@ fn sums_and_products_reuse_smaller_ones_and_keep_their_value() {
         1,
         "x + y written once: {text}"
     );
-    for point in [[0.3, 0.4, -1.2], [1.5, -0.2, 2.0]] {
-        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
-        let via_code = evaluate_emitted(&emitted, &["x", "y", "z"], &point);
-        for (a, b) in direct.iter().zip(&via_code) {
-            assert!(
-                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
-                "{a} vs {b}: {text}"
-            );
-        }
-    }
+    assert_computes_the_dag(
+        &arena,
+        &roots,
+        &emitted,
+        &["x", "y", "z"],
+        &[[0.3, 0.4, -1.2], [1.5, -0.2, 2.0]],
+    );
 }
 
 #[test]
@@ -315,16 +329,7 @@ fn powers_reuse_an_earlier_power_of_the_same_base() {
     let text = code(&emitted);
     assert!(!text.contains("powi"), "x⁴ is (x²)²: {text}");
     assert_eq!(emitted.count.mul, 2, "{text}");
-    for point in [[0.3], [-2.5]] {
-        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
-        let via_code = evaluate_emitted(&emitted, &["x"], &point);
-        for (a, b) in direct.iter().zip(&via_code) {
-            assert!(
-                (a - b).abs() <= 1e-12 * a.abs().max(1.0),
-                "{a} vs {b}: {text}"
-            );
-        }
-    }
+    assert_computes_the_dag(&arena, &roots, &emitted, &["x"], &[[0.3], [-2.5]]);
 }
 
 #[test]
@@ -365,16 +370,13 @@ fn common_operands_are_computed_once_and_keep_their_value() {
         "{} vs {plain}",
         emitted.count
     );
-    for point in [[0.3, 0.4, -1.2, 2.5, 0.7], [1.5, -0.2, 2.0, -0.9, -3.0]] {
-        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
-        let via_code = evaluate_emitted(&emitted, &["a", "b", "c", "d", "e"], &point);
-        for (x, y) in direct.iter().zip(&via_code) {
-            assert!(
-                (x - y).abs() <= 1e-12 * x.abs().max(1.0),
-                "{x} vs {y}: {text}"
-            );
-        }
-    }
+    assert_computes_the_dag(
+        &arena,
+        &roots,
+        &emitted,
+        &["a", "b", "c", "d", "e"],
+        &[[0.3, 0.4, -1.2, 2.5, 0.7], [1.5, -0.2, 2.0, -0.9, -3.0]],
+    );
 }
 
 #[test]
@@ -406,14 +408,11 @@ fn a_reciprocal_only_divided_by_is_not_bound() {
     let text = code(&emitted);
     assert!(!text.contains("1.0 /"), "a dead reciprocal: {text}");
     assert_eq!(emitted.count.div, 2, "{text}");
-    for point in [[0.3, 0.4, 1.2, 0.5, -0.7], [1.5, -0.2, 2.0, -0.9, 0.3]] {
-        let direct: Vec<f64> = roots.iter().map(|&r| arena.eval(r, &point)).collect();
-        let via_code = evaluate_emitted(&emitted, &["a", "b", "x", "y", "z"], &point);
-        for (p, q) in direct.iter().zip(&via_code) {
-            assert!(
-                (p - q).abs() <= 1e-12 * p.abs().max(1.0),
-                "{p} vs {q}: {text}"
-            );
-        }
-    }
+    assert_computes_the_dag(
+        &arena,
+        &roots,
+        &emitted,
+        &["a", "b", "x", "y", "z"],
+        &[[0.3, 0.4, 1.2, 0.5, -0.7], [1.5, -0.2, 2.0, -0.9, 0.3]],
+    );
 }
