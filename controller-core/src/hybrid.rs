@@ -32,6 +32,7 @@ pub enum Mode {
 /// # Ok::<(), controller_core::ConfigError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Hybrid {
     /// Enter the local law below this ρα.
     pub eps_in: f64,

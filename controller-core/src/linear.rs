@@ -11,6 +11,7 @@ use crate::system::PolarSystem;
 
 /// A complex number `re + i·im`, for eigenvalues.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Complex {
     /// Real part.
     pub re: f64,
@@ -20,6 +21,7 @@ pub struct Complex {
 
 /// The linearised (α̃, β̃) dynamics of the paper's eq. (44)–(46).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Linearization {
     /// H = [[k2, −k2], [k1 + k2 (1 + 1/c), −k1 − k2]], acting on (α̃, β̃).
     pub h: Matrix2<f64>,

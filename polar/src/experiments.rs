@@ -54,7 +54,8 @@ impl Integrator {
     pub const REPRODUCTION: Integrator = Integrator::Rk4 { dt: 1e-3 };
 }
 
-/// One simulation: a system, where it starts and goes, with which law, for how long.
+/// One run of the paper: a system, where it goes, with which gains, and how it is
+/// simulated.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Experiment {
     /// The run's name (the JSON summary's key).
@@ -63,26 +64,12 @@ pub struct Experiment {
     pub claim: &'static str,
     /// The system.
     pub system: SystemKind,
-    /// ξ(0).
-    pub xi0: [f64; 3],
     /// ξd.
     pub target: [f64; 3],
     /// The gains.
     pub gains: Gains,
-    /// The horizon, s.
-    pub horizon: f64,
-    /// The hybrid switch, if the hybrid law is used.
-    pub hybrid: Option<Hybrid>,
-    /// The input limits, if any.
-    pub limits: Option<Limits>,
-    /// The zero-order hold, if the control is sampled.
-    pub hold: Option<Hold>,
-    /// The coordinates the state is integrated in.
-    pub coordinates: Coordinates,
-    /// The integrator.
-    pub integrator: Integrator,
-    /// The recording interval, s.
-    pub every: f64,
+    /// How it is simulated: ξ(0), horizon, law, limits, hold, integrator, recording.
+    pub simulation: Simulation,
 }
 
 impl Experiment {
@@ -92,16 +79,9 @@ impl Experiment {
             name: name.to_owned(),
             claim,
             system,
-            xi0,
             target: TARGET,
             gains: Gains::PAPER,
-            horizon: 15.0,
-            hybrid: None,
-            limits: None,
-            hold: None,
-            coordinates: Coordinates::Original,
-            integrator: Integrator::REPRODUCTION,
-            every: 0.01,
+            simulation: Simulation::paper(xi0),
         }
     }
 
@@ -111,34 +91,21 @@ impl Experiment {
     }
 
     /// The same run for `horizon` seconds.
-    pub fn for_seconds(self, horizon: f64) -> Self {
-        Experiment { horizon, ..self }
+    pub fn for_seconds(mut self, horizon: f64) -> Self {
+        self.simulation.horizon = horizon;
+        self
+    }
+
+    /// The same run simulated otherwise.
+    pub fn simulated(self, simulation: Simulation) -> Self {
+        Experiment { simulation, ..self }
     }
 
     /// Simulates the run.
     pub fn run(&self) -> Result<Trajectory, ConfigError> {
         match self.system {
-            SystemKind::A => Ok(self.simulate(&SystemA::new(self.target, self.gains)?)),
-            SystemKind::B => Ok(self.simulate(&SystemB::new(self.target, self.gains)?)),
-        }
-    }
-
-    fn simulate<S: PolarSystem>(&self, system: &S) -> Trajectory {
-        self.simulation().run(system)
-    }
-
-    /// How the run is simulated.
-    pub fn simulation(&self) -> Simulation {
-        Simulation {
-            xi0: self.xi0,
-            horizon: self.horizon,
-            hybrid: self.hybrid,
-            limits: self.limits,
-            hold: self.hold,
-            coordinates: self.coordinates,
-            integrator: self.integrator,
-            every: self.every,
-            noise: None,
+            SystemKind::A => Ok(self.simulation.run(&SystemA::new(self.target, self.gains)?)),
+            SystemKind::B => Ok(self.simulation.run(&SystemB::new(self.target, self.gains)?)),
         }
     }
 }
@@ -147,7 +114,7 @@ impl Experiment {
 /// the hybrid law or the original one, within input limits or not, sampled through a
 /// zero-order hold or continuous, integrating `coordinates` with `integrator`, a sample
 /// recorded `every` seconds, the controller measuring the state exactly or through `noise`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Simulation {
     /// ξ(0).
     pub xi0: [f64; 3],
@@ -170,6 +137,22 @@ pub struct Simulation {
 }
 
 impl Simulation {
+    /// A 15 s run from `xi0` of the original law, integrating ξ by RK4 at 1 ms, a sample
+    /// every 10 ms, the state measured exactly: how the paper's runs are simulated.
+    pub fn paper(xi0: [f64; 3]) -> Self {
+        Simulation {
+            xi0,
+            horizon: 15.0,
+            hybrid: None,
+            limits: None,
+            hold: None,
+            coordinates: Coordinates::Original,
+            integrator: Integrator::REPRODUCTION,
+            every: 0.01,
+            noise: None,
+        }
+    }
+
     /// The closed loop of `system`, simulated, watching the crossings the summary reports.
     pub fn run<S: PolarSystem>(&self, system: &S) -> Trajectory {
         let mut closed_loop = ClosedLoop::new(system)
@@ -203,6 +186,7 @@ pub fn catalogue() -> Vec<Experiment> {
     use SystemKind::{A, B};
     let paper = Experiment::paper;
     let long = |name: &str, claim| paper(name, claim, B, XI0_OMEGA).for_seconds(60.0);
+    let long_simulation = long("", "").simulation;
     vec![
         paper(
             "A1",
@@ -266,19 +250,21 @@ pub fn catalogue() -> Vec<Experiment> {
             "B1_long_original",
             "destabilises after ~18 s in double precision (Fig. 12)",
         ),
-        Experiment {
+        long(
+            "B1_long_hybrid",
+            "switches after ~10 s, then x1 → 0 (Fig. 13)",
+        )
+        .simulated(Simulation {
             hybrid: Some(Hybrid::switch(1e-3).expect("a valid switch")),
-            ..long(
-                "B1_long_hybrid",
-                "switches after ~10 s, then x1 → 0 (Fig. 13)",
-            )
-        },
-        Experiment {
+            ..long_simulation
+        }),
+        long(
+            "B1_long_original_error",
+            "the original law, integrating x instead of ξ",
+        )
+        .simulated(Simulation {
             coordinates: Coordinates::Error,
-            ..long(
-                "B1_long_original_error",
-                "the original law, integrating x instead of ξ",
-            )
-        },
+            ..long_simulation
+        }),
     ]
 }

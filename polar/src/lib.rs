@@ -15,7 +15,7 @@
 //!     .into_iter()
 //!     .find(|experiment| experiment.system == SystemKind::A)
 //!     .unwrap();
-//! assert!(experiment.horizon > 0.0);
+//! assert!(experiment.simulation.horizon > 0.0);
 //! ```
 
 pub mod declared;

@@ -22,7 +22,7 @@
 use controller_core::simulate::{Coordinates, Hold, Sample};
 use controller_core::ConfigError;
 
-use crate::experiments::{Experiment, SystemKind, XI0_OMEGA};
+use crate::experiments::{Experiment, Simulation, SystemKind, XI0_OMEGA};
 
 /// The level ‖x‖ must fall below.
 pub const GOAL: f64 = 1e-3;
@@ -61,11 +61,12 @@ impl SampledRun {
 ///
 /// [`ConfigError::SamplePeriod`] if the period is not positive and finite.
 pub fn run(system: SystemKind, period: f64) -> Result<SampledRun, ConfigError> {
-    let experiment = Experiment {
+    let experiment = Experiment::paper("sampled", "", system, XI0_OMEGA).simulated(Simulation {
         hold: Some(Hold::new(period)?),
         coordinates: Coordinates::Error,
-        ..Experiment::paper("sampled", "", system, XI0_OMEGA).for_seconds(HORIZON)
-    };
+        horizon: HORIZON,
+        ..Simulation::paper(XI0_OMEGA)
+    });
     let trajectory = experiment.run()?;
     let at_horizon = trajectory.last().filter(|s| s.t == HORIZON);
     Ok(SampledRun {

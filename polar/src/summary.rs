@@ -73,7 +73,7 @@ pub fn summarize(experiment: &Experiment, omega: Omega, run: &Trajectory) -> Run
         target: experiment.target,
         gains: experiment.gains,
     };
-    summarize_run(&label, &experiment.simulation(), omega, run)
+    summarize_run(&label, &experiment.simulation, omega, run)
 }
 
 /// What names a run in its summary.

@@ -6,7 +6,7 @@ use approx::{assert_abs_diff_eq, assert_relative_eq};
 use controller_core::hybrid::Hybrid;
 use controller_core::simulate::{ClosedLoop, Coordinates, Hold, Output, Rk4, Trajectory};
 use controller_core::{Gains, Limits, PolarSystem};
-use polar::experiments::{Experiment, SystemKind, XI0_OMEGA};
+use polar::experiments::{Experiment, Simulation, SystemKind, XI0_OMEGA};
 use polar::summary::{summarize, NORM_TIMES};
 use systems::{SystemA, SystemB};
 use workspace_tests::reference::{error_norms_at, Setting};
@@ -18,12 +18,12 @@ const FINE: f64 = 2e-5;
 /// Sim A1 or B1 as `polar simulate` runs it by default (RK4 at 1 ms, x integrated),
 /// sampled every `period` within `limits`.
 fn sampled(system: SystemKind, period: f64, limits: Option<(f64, f64)>) -> Experiment {
-    Experiment {
+    Experiment::paper("sampled", "", system, XI0_OMEGA).simulated(Simulation {
         hold: Some(Hold::new(period).unwrap()),
         limits: limits.map(|(l1, l2)| Limits::new(l1, l2).unwrap()),
         coordinates: Coordinates::Error,
-        ..Experiment::paper("sampled", "", system, XI0_OMEGA)
-    }
+        ..Simulation::paper(XI0_OMEGA)
+    })
 }
 
 fn system(kind: SystemKind) -> Box<dyn PolarSystem> {

@@ -73,7 +73,7 @@ fn the_decay_rate_is_the_slowest_root_and_1e_6_comes_after_15_s() {
         );
     }
     let mut a1 = catalogue().into_iter().find(|e| e.name == "A1").unwrap();
-    a1.horizon = 20.0;
+    a1.simulation.horizon = 20.0;
     let crossing = a1.run().unwrap().first_time_below(1e-6).unwrap();
     assert!(
         (15.0..16.0).contains(&crossing),

@@ -108,7 +108,13 @@ fn crossing_times_agree_with_the_reference_to_a_microsecond() {
         for threshold in [1e-2, 1e-3] {
             let reported = run.first_time_below(threshold).unwrap();
             let below = error_norm_below(experiment.target, threshold);
-            let expected = first_time(&*system, experiment.xi0, experiment.horizon, below).unwrap();
+            let expected = first_time(
+                &*system,
+                experiment.simulation.xi0,
+                experiment.simulation.horizon,
+                below,
+            )
+            .unwrap();
             println!("{name}: ‖x‖ < {threshold:e} at {reported} s (reference {expected} s)");
             assert_abs_diff_eq!(reported, expected, epsilon = 1e-6);
         }
@@ -125,7 +131,7 @@ fn a_crossing_between_two_recorded_samples_is_not_reported_late() {
     for run in [
         Simulation {
             every: 1.0,
-            ..a1.simulation()
+            ..a1.simulation
         }
         .run(&system),
         DormandPrince::new(1e-10, 1e-12).run(&closed_loop, XI0_OMEGA, 15.0, Output::Every(1.0)),
@@ -145,7 +151,11 @@ fn max_u_is_the_peak_between_steps() {
     for name in ["A1", "B1", "B3_c0.05"] {
         let experiment = experiment(name);
         let statistics = experiment.run().unwrap().statistics;
-        let [u1, u2] = peaks(&*system(&experiment), experiment.xi0, experiment.horizon);
+        let [u1, u2] = peaks(
+            &*system(&experiment),
+            experiment.simulation.xi0,
+            experiment.simulation.horizon,
+        );
         println!(
             "{name}: max |u1| = {} (reference {u1:?}), max |u2| = {} (reference {u2:?})",
             statistics.max_abs_u1, statistics.max_abs_u2
@@ -158,7 +168,7 @@ fn max_u_is_the_peak_between_steps() {
 #[test]
 fn b3_with_c_0_05_peaks_in_u2_at_5_ms() {
     let experiment = experiment("B3_c0.05");
-    let [_, (t, peak)] = peaks(&*system(&experiment), experiment.xi0, 0.05);
+    let [_, (t, peak)] = peaks(&*system(&experiment), experiment.simulation.xi0, 0.05);
     assert!((4e-3..6e-3).contains(&t), "the reference peaks at {t} s");
     let run = experiment.run().unwrap();
     let reported = run.statistics.max_abs_u2;
@@ -172,11 +182,14 @@ fn b3_with_c_0_05_peaks_in_u2_at_5_ms() {
 #[test]
 fn the_hybrid_switch_is_located_where_rho_alpha_reaches_epsilon() {
     let experiment = experiment("B1_long_hybrid");
-    let eps = experiment.hybrid.unwrap().eps_in;
+    let eps = experiment.simulation.hybrid.unwrap().eps_in;
     let target = experiment.target;
-    let expected = first_time(&*system(&experiment), experiment.xi0, 15.0, |xi| {
-        (xi[1] - target[1]).hypot(xi[2] - target[2]) < eps
-    })
+    let expected = first_time(
+        &*system(&experiment),
+        experiment.simulation.xi0,
+        15.0,
+        |xi| (xi[1] - target[1]).hypot(xi[2] - target[2]) < eps,
+    )
     .unwrap();
     let run = experiment.run().unwrap();
     println!(
@@ -194,7 +207,7 @@ fn a_threshold_the_run_did_not_watch_is_interpolated_between_samples() {
     let expected = first_time(&system, XI0_OMEGA, 15.0, error_norm_below(a1.target, 2e-3)).unwrap();
     let run = Simulation {
         every: 0.01,
-        ..a1.simulation()
+        ..a1.simulation
     }
     .run(&system);
     // 2e-3 is not among the watched thresholds: log ‖x‖ is interpolated over 10 ms

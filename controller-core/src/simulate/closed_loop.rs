@@ -11,6 +11,8 @@ use crate::system::ControlledSystem;
 
 /// Which law closes the loop.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
 pub enum Law {
     /// The polar law (27), (31) everywhere.
     Original,

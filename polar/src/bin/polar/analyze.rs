@@ -70,13 +70,10 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
 fn json(gains: &Gains) -> Result<(), Failure> {
     let l = Linearization::of(gains);
     let h = [0, 1].map(|row| [l.h[(row, 0)], l.h[(row, 1)]]);
-    let eigenvalues = l
-        .eigenvalues
-        .map(|z| serde_json::json!({ "re": z.re, "im": z.im }));
     let value = serde_json::json!({
         "gains": gains,
         "h": h,
-        "eigenvalues": eigenvalues,
+        "eigenvalues": l.eigenvalues,
         "omega0": l.omega0,
         "zeta": l.zeta,
     });

@@ -163,19 +163,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         (None, Some(kind)) => {
             let experiment = Experiment {
                 target: args.target.0,
-                horizon: simulation.horizon,
-                hybrid: simulation.hybrid,
-                limits: simulation.limits,
-                hold: simulation.hold,
-                coordinates: simulation.coordinates,
-                integrator: simulation.integrator,
-                every: simulation.every,
-                ..Experiment::paper("simulate", "", kind, simulation.xi0).with_gains(gains)
+                gains,
+                ..Experiment::paper("simulate", "", kind, simulation.xi0).simulated(simulation)
             };
             feasible(&experiment)?;
             let trajectory = run_kind(kind, &experiment, &simulation)?;
             let summary = summarize(&experiment, omega(kind), &trajectory);
-            let title = format!("System {kind:?} from {:?}", experiment.xi0);
+            let title = format!("System {kind:?} from {:?}", experiment.simulation.xi0);
             (summary, trajectory, title)
         }
         (None, None) => return Err("give --system or --spec".to_owned().into()),
@@ -305,7 +299,7 @@ fn omega(system: SystemKind) -> Omega {
 
 /// Whether the controller is defined at ξ(0), and if not, what is wrong and what would do.
 fn feasible(experiment: &Experiment) -> Result<(), String> {
-    let (xi0, target) = (experiment.xi0, experiment.target);
+    let (xi0, target) = (experiment.simulation.xi0, experiment.target);
     if experiment.system == SystemKind::B && xi0[0].signum() != target[0].signum() {
         return Err(format!(
             "System B needs sgn ξ1(0) = sgn ξd1 (eq. 70): A5 fails across ξ1 = 0; \
@@ -313,7 +307,7 @@ fn feasible(experiment: &Experiment) -> Result<(), String> {
             xi0[0], target[0]
         ));
     }
-    let simulation = experiment.simulation();
+    let simulation = experiment.simulation;
     match experiment.system {
         SystemKind::A => feasible_start(
             &SystemA::new(target, experiment.gains).map_err(|e| e.to_string())?,
