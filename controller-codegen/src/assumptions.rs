@@ -33,10 +33,10 @@ pub const GENERATED_TESTS: [(&str, &str); 17] = [
     ("polar_dynamics", "PolarDynamics"),
 ];
 
-/// The test module for the system `name` with the parameters `params` (of the struct
-/// `params_ty`), checked at `target` with the `check` block's parameter values over
-/// `regions`.
-pub(crate) fn test_module(
+/// The `check` block of the system `name`, as constants beside `OMEGA`: its target, its
+/// regions and (for a system with parameters, of the struct `params_ty`) its parameter
+/// values — what the generated tests check, for a caller to check the same.
+pub(crate) fn check_constants(
     name: &Ident,
     params_ty: &Ident,
     params: &[(String, ExprId)],
@@ -47,20 +47,44 @@ pub(crate) fn test_module(
         regions,
         params: values,
     } = check_region;
-    let params_argument = (!params.is_empty()).then(|| {
-        let fields = params.iter().zip(values).map(|((param, _), value)| {
-            let field = Ident::new(param, Span::call_site());
-            quote!(#field: #value)
-        });
-        quote!(, super::#params_ty { #(#fields),* })
-    });
-    let module = format_ident!("{}_assumptions", snake_case(&name.to_string()));
     let check = quote!(::controller_core::check);
     let boxes = regions.iter().map(|region| {
         let ranges = region.iter().map(|(lo, hi)| quote!((#lo, #hi)));
         quote!(#check::Region::new([#(#ranges),*]))
     });
     let count = regions.len();
+    let params_constant = (!params.is_empty()).then(|| {
+        let fields = params.iter().zip(values).map(|((param, _), value)| {
+            let field = Ident::new(param, Span::call_site());
+            quote!(#field: #value)
+        });
+        quote! {
+            /// The `check` block's parameter values.
+            pub const CHECK_PARAMS: #params_ty = #params_ty { #(#fields),* };
+        }
+    });
+    quote! {
+        impl #name {
+            /// The `check` block's target: the generated tests check the system there,
+            /// with the paper's gains.
+            pub const CHECK_TARGET: [f64; 3] = [#(#target),*];
+
+            /// The `check` block's regions of ξ, on which the generated tests check the
+            /// assumptions.
+            pub const CHECK_REGIONS: [#check::Region; #count] = [#(#boxes),*];
+
+            #params_constant
+        }
+    }
+}
+
+/// The test module for the system `name`: one test per condition, each checking it on
+/// the `check` block's regions at its target with the paper's gains (and its parameter
+/// values, for a system with parameters).
+pub(crate) fn test_module(name: &Ident, params: &[(String, ExprId)]) -> TokenStream {
+    let params_argument = (!params.is_empty()).then(|| quote!(, super::#name::CHECK_PARAMS));
+    let module = format_ident!("{}_assumptions", snake_case(&name.to_string()));
+    let check = quote!(::controller_core::check);
     let tests = GENERATED_TESTS.iter().map(|&(test, condition)| {
         let test = Ident::new(test, Span::call_site());
         let condition = Ident::new(condition, Span::call_site());
@@ -78,18 +102,16 @@ pub(crate) fn test_module(
             // the tests run on the host, with std, even for a no-std crate
             extern crate std;
 
-            const REGIONS: [#check::Region; #count] = [#(#boxes),*];
-
             /// Prints the reports of `condition` on every region, or fails with its
             /// violation.
             fn check(condition: #check::Condition) {
                 let system = super::#name::new(
-                    [#(#target),*],
+                    super::#name::CHECK_TARGET,
                     ::controller_core::Gains::PAPER
                     #params_argument
                 )
                 .expect("the `check` target is feasible");
-                match #check::run(condition, &system, &REGIONS) {
+                match #check::run(condition, &system, &super::#name::CHECK_REGIONS) {
                     ::core::result::Result::Ok(reports) => {
                         for report in reports {
                             std::println!("{report}");

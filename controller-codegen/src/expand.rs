@@ -37,12 +37,14 @@ pub(crate) fn items(
     let (lo, hi) = law.system.omega;
     let (lo_cos, lo_sin, hi_cos, hi_sin) = (lo.cos(), lo.sin(), hi.cos(), hi.sin());
     let wide = crate::lower::omega_width((lo, hi)) > std::f64::consts::PI;
-    let tests =
-        law.system.check.as_ref().map(|check| {
-            assumptions::test_module(name, &params_name(name), &law.system.params, check)
-        });
+    let params = &law.system.params;
+    let checks = law.system.check.as_ref().map(|check| {
+        let constants = assumptions::check_constants(name, &params_name(name), params, check);
+        let tests = assumptions::test_module(name, params);
+        quote!(#constants #tests)
+    });
     quote! {
-        #tests
+        #checks
 
         #params_struct
 
