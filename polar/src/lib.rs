@@ -22,6 +22,7 @@ pub mod declared;
 pub mod experiments;
 pub mod parking;
 pub mod sampled;
+pub mod start;
 pub mod steering;
 pub mod summary;
 pub mod sweep;

@@ -4,12 +4,13 @@ use crate::Failure;
 use std::path::PathBuf;
 
 use controller_core::angle::Omega;
-use controller_core::hybrid::{Hybrid, Mode};
+use controller_core::hybrid::Hybrid;
 use controller_core::simulate::{Hold, MeasurementNoise, Trajectory};
-use controller_core::{ControlError, ControlledSystem, Gains, Limits, PolarSystem};
+use controller_core::{ControlledSystem, Gains, Limits, PolarSystem};
 use polar::declared::{self, Declared};
 use polar::experiments::{Experiment, Integrator, Simulation, SystemKind};
 use polar::plot;
+use polar::start;
 use polar::summary::{summarize, summarize_run, Label};
 use systems::{SystemA, SystemB};
 
@@ -148,7 +149,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             law.bind_params(&params)
                 .map_err(|e| format!("{e} (give it with --param NAME=VALUE)"))?;
             let system = Declared::new(law, args.target.0, gains).map_err(|e| e.to_string())?;
-            feasible_start(&system, &simulation)?;
+            start::check(&system, &simulation)?;
             let trajectory = simulation.run(&system);
             let label = Label {
                 name: "simulate",
@@ -166,8 +167,8 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 gains,
                 ..Experiment::paper("simulate", "", kind, simulation.xi0).simulated(simulation)
             };
-            feasible(&experiment)?;
-            let trajectory = run_kind(kind, &experiment, &simulation)?;
+            experiment.check_start()?;
+            let trajectory = experiment.run().map_err(|e| e.to_string())?;
             let summary = summarize(&experiment, omega(kind), &trajectory);
             let title = format!("System {kind:?} from {:?}", experiment.simulation.xi0);
             (summary, trajectory, title)
@@ -267,20 +268,6 @@ fn noise(args: &Args) -> Result<Option<MeasurementNoise>, String> {
     }
 }
 
-/// `experiment`'s system, simulated as `simulation` says (with its noise, which an
-/// [`Experiment`] does not carry).
-fn run_kind(
-    kind: SystemKind,
-    experiment: &Experiment,
-    simulation: &Simulation,
-) -> Result<Trajectory, String> {
-    let (target, gains) = (experiment.target, experiment.gains);
-    Ok(match kind {
-        SystemKind::A => simulation.run(&SystemA::new(target, gains).map_err(|e| e.to_string())?),
-        SystemKind::B => simulation.run(&SystemB::new(target, gains).map_err(|e| e.to_string())?),
-    })
-}
-
 fn gains(args: &Args) -> Gains {
     Gains {
         k1: args.k1,
@@ -294,62 +281,6 @@ fn omega(system: SystemKind) -> Omega {
     match system {
         SystemKind::A => SystemA::OMEGA,
         SystemKind::B => SystemB::OMEGA,
-    }
-}
-
-/// Whether the controller is defined at ξ(0), and if not, what is wrong and what would do.
-fn feasible(experiment: &Experiment) -> Result<(), String> {
-    let (xi0, target) = (experiment.simulation.xi0, experiment.target);
-    if experiment.system == SystemKind::B && xi0[0].signum() != target[0].signum() {
-        return Err(format!(
-            "System B needs sgn ξ1(0) = sgn ξd1 (eq. 70): A5 fails across ξ1 = 0; \
-             got ξ1(0) = {}, ξd1 = {}",
-            xi0[0], target[0]
-        ));
-    }
-    let simulation = experiment.simulation;
-    match experiment.system {
-        SystemKind::A => feasible_start(
-            &SystemA::new(target, experiment.gains).map_err(|e| e.to_string())?,
-            &simulation,
-        ),
-        SystemKind::B => feasible_start(
-            &SystemB::new(target, experiment.gains).map_err(|e| e.to_string())?,
-            &simulation,
-        ),
-    }
-}
-
-/// Whether `system`'s controller is defined at the start of `simulation`.
-fn feasible_start<S: PolarSystem>(system: &S, simulation: &Simulation) -> Result<(), String> {
-    let hybrid_start = simulation
-        .hybrid
-        .map(|h| h.initial_mode(rho_alpha(simulation.xi0, system.target())));
-    match check_start(system, simulation.xi0) {
-        // the hybrid law starts in its local mode near ρα = 0, where the polar law is not needed
-        Err(_) if hybrid_start == Some(Mode::Local) => Ok(()),
-        other => other,
-    }
-}
-
-fn rho_alpha(xi: [f64; 3], target: [f64; 3]) -> f64 {
-    (xi[1] - target[1]).hypot(xi[2] - target[2])
-}
-
-fn check_start<S: PolarSystem>(system: &S, xi0: [f64; 3]) -> Result<(), String> {
-    let omega = system.omega();
-    let suggestion = format!(
-        "feasible initial states have ρα(0) > 0, α(0) ∈ Ω ∪ Ω′ with Ω = {omega} and \
-         Ω′ = (Ω ⊕ π) − Ω, and β(0) ∈ Ω"
-    );
-    match system.control(&xi0) {
-        Ok(_) => Ok(()),
-        Err(ControlError::RhoAlphaZero) => Err(format!(
-            "ρα(0) = 0: (ξ2, ξ3) equals the target's, so α(0) is undefined; {suggestion}"
-        )),
-        Err(error) => Err(format!(
-            "the controller is not defined at ξ(0) = {xi0:?}: {error}; {suggestion}"
-        )),
     }
 }
 

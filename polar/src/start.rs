@@ -1,0 +1,41 @@
+//! Whether a run can start: the controller defined at ξ(0), and if not, what is wrong
+//! and which initial states would do.
+
+use controller_core::hybrid::Mode;
+use controller_core::{ControlError, PolarSystem};
+
+use crate::experiments::Simulation;
+
+/// Whether `system`'s controller is defined at the start of `simulation`: at ξ(0), or the
+/// hybrid law starts in its local mode (near ρα = 0, where the polar law is not needed).
+///
+/// # Errors
+///
+/// What is wrong at ξ(0), and which initial states are feasible.
+pub fn check<S: PolarSystem>(system: &S, simulation: &Simulation) -> Result<(), String> {
+    let xi0 = simulation.xi0;
+    let target = system.target();
+    let rho_alpha = (xi0[1] - target[1]).hypot(xi0[2] - target[2]);
+    let hybrid_start = simulation.hybrid.map(|h| h.initial_mode(rho_alpha));
+    match control_at(system, xi0) {
+        Err(_) if hybrid_start == Some(Mode::Local) => Ok(()),
+        other => other,
+    }
+}
+
+fn control_at<S: PolarSystem>(system: &S, xi0: [f64; 3]) -> Result<(), String> {
+    let omega = system.omega();
+    let suggestion = format!(
+        "feasible initial states have ρα(0) > 0, α(0) ∈ Ω ∪ Ω′ with Ω = {omega} and \
+         Ω′ = (Ω ⊕ π) − Ω, and β(0) ∈ Ω"
+    );
+    match system.control(&xi0) {
+        Ok(_) => Ok(()),
+        Err(ControlError::RhoAlphaZero) => Err(format!(
+            "ρα(0) = 0: (ξ2, ξ3) equals the target's, so α(0) is undefined; {suggestion}"
+        )),
+        Err(error) => Err(format!(
+            "the controller is not defined at ξ(0) = {xi0:?}: {error}; {suggestion}"
+        )),
+    }
+}
