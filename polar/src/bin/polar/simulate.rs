@@ -198,34 +198,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
 }
 
 /// How the flags say to simulate.
-/// The most fixed steps a run may take: 1e9 RK4 steps are already minutes of work and
-/// gigabytes of samples.
-const MAX_STEPS: f64 = 1e9;
-
 fn simulation(args: &Args) -> Result<Simulation, String> {
-    if !(args.horizon.is_finite() && args.horizon > 0.0) {
-        return Err(format!("--horizon must be positive, got {}", args.horizon));
-    }
-    if !(args.every.is_finite() && args.every > 0.0) {
-        return Err(format!("--every must be positive, got {}", args.every));
-    }
     let integrator = match args.integrator {
-        IntegratorName::Rk4 if args.dt.is_finite() && args.dt > 0.0 => {
-            let steps = args.horizon / args.dt;
-            if steps > MAX_STEPS {
-                return Err(format!(
-                    "--horizon {} at --dt {} is {steps:.3e} steps, more than the bound {MAX_STEPS:e}",
-                    args.horizon, args.dt
-                ));
-            }
-            Integrator::Rk4 { dt: args.dt }
-        }
-        IntegratorName::Rk4 => return Err(format!("--dt must be positive, got {}", args.dt)),
-        IntegratorName::Dopri if args.rtol > 0.0 && args.atol > 0.0 => Integrator::DormandPrince {
+        IntegratorName::Rk4 => Integrator::Rk4 { dt: args.dt },
+        IntegratorName::Dopri => Integrator::DormandPrince {
             rtol: args.rtol,
             atol: args.atol,
         },
-        IntegratorName::Dopri => return Err("--rtol and --atol must be positive".to_owned()),
     };
     let hybrid = match (args.hybrid, args.hysteresis) {
         (Some(eps), out) => {
@@ -242,7 +221,7 @@ fn simulation(args: &Args) -> Result<Simulation, String> {
         .map(Hold::new)
         .transpose()
         .map_err(|e| e.to_string())?;
-    Ok(Simulation {
+    let simulation = Simulation {
         xi0: args.xi0.0,
         horizon: args.horizon,
         hybrid,
@@ -252,7 +231,9 @@ fn simulation(args: &Args) -> Result<Simulation, String> {
         integrator,
         every: args.every,
         noise: noise(args)?,
-    })
+    };
+    simulation.validate().map_err(|e| format!("--{e}"))?;
+    Ok(simulation)
 }
 
 /// The measurement noise the flags ask for.
