@@ -118,17 +118,29 @@ fn control_rows<S: ControlledSystem>(
     u: &mut [f64],
     ok: &mut [bool],
 ) {
-    for ((row, u), ok) in states.rows().into_iter().zip(u.chunks_exact_mut(2)).zip(ok) {
-        match system.control(&[row[0], row[1], row[2]]) {
-            Ok(control) => {
-                u[0] = control.u1;
-                u[1] = control.u2;
-                *ok = true;
+    let write = |xi: [f64; 3], u: &mut [f64], ok: &mut bool| match system.control(&xi) {
+        Ok(control) => {
+            u[0] = control.u1;
+            u[1] = control.u2;
+            *ok = true;
+        }
+        Err(_) => {
+            u[0] = f64::NAN;
+            u[1] = f64::NAN;
+            *ok = false;
+        }
+    };
+    let outputs = u.chunks_exact_mut(2).zip(ok);
+    match states.as_slice() {
+        // C-contiguous, the common case: rows as plain triples
+        Some(flat) => {
+            for (xi, (u, ok)) in flat.chunks_exact(3).zip(outputs) {
+                write([xi[0], xi[1], xi[2]], u, ok);
             }
-            Err(_) => {
-                u[0] = f64::NAN;
-                u[1] = f64::NAN;
-                *ok = false;
+        }
+        None => {
+            for (row, (u, ok)) in states.rows().into_iter().zip(outputs) {
+                write([row[0], row[1], row[2]], u, ok);
             }
         }
     }
