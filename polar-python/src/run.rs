@@ -49,13 +49,14 @@ impl Settings<'_> {
         };
         let integrator = match self.integrator {
             "rk4" => Integrator::Rk4 { dt: self.dt },
-            "dopri" | "dopri5" => Integrator::DormandPrince {
+            "dopri" | "dopri5" | "dormand-prince" | "dormand_prince" => Integrator::DormandPrince {
                 rtol: self.rtol,
                 atol: self.atol,
             },
             other => {
                 return Err(PyValueError::new_err(format!(
-                    "integrator must be \"rk4\" or \"dopri\", got {other:?}"
+                    "integrator must be \"rk4\" (fixed step dt) or \"dopri\" (adaptive, \
+                     rtol and atol), got {other:?}"
                 )))
             }
         };

@@ -58,6 +58,15 @@ pub(crate) struct PySystemA;
 #[pyclass(name = "SystemB", extends = System, frozen, module = "polar_controller")]
 pub(crate) struct PySystemB;
 
+/// `simulate`'s `hybrid`: the dead zone ε of the bare switch, or a hysteresis band.
+#[derive(FromPyObject)]
+pub(crate) enum HybridSwitch {
+    /// Enter and leave the local law at ρα = ε.
+    At(f64),
+    /// Enter below the first, leave above the second.
+    Band(f64, f64),
+}
+
 /// `control_batch`'s answer: U (N, 2) and ok (N,).
 type Batch<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<bool>>);
 
@@ -299,7 +308,21 @@ impl System {
         Ok(dict)
     }
 
-    /// Simulates the closed loop from `xi0`: see `polar_controller.Trajectory`.
+    /// Simulates the closed loop from `xi0` for `horizon` seconds, as `polar simulate`
+    /// does, the GIL released while it runs: a `Trajectory` with a sample every `every`
+    /// seconds.
+    ///
+    /// `hybrid`: ε (or a band `(eps_in, eps_out)`) of the hybrid law (49), or None for
+    /// the original law; `coordinates`: `"original"` integrates ξ (the paper's runs),
+    /// `"error"` the error x, kept to full relative precision; `integrator`: `"rk4"` at
+    /// step `dt` or `"dopri"` (Dormand–Prince 5(4) at `rtol`, `atol`). Keywords only:
+    /// `limits=(L1, L2)` scales the control into |u1| ≤ L1, |u2| ≤ L2; `sample_period=T`
+    /// holds it through a zero-order hold; `noise=SIGMA`, `seed=N` adds seeded white
+    /// noise to the state the controller measures.
+    ///
+    /// Raises `ControlError` if the controller is not defined at `xi0`, `ConfigError` or
+    /// `ValueError` for settings out of range. A run that stops early (the law undefined
+    /// on the way) returns what it recorded, with the reason in `stopped`.
     #[pyo3(signature = (
         xi0, horizon = 15.0, dt = 1e-3, every = 0.01, hybrid = None,
         coordinates = "original", integrator = "rk4", *, rtol = 1e-10, atol = 1e-14,
@@ -313,7 +336,7 @@ impl System {
         horizon: f64,
         dt: f64,
         every: f64,
-        hybrid: Option<f64>,
+        hybrid: Option<HybridSwitch>,
         coordinates: &str,
         integrator: &str,
         rtol: f64,
@@ -324,6 +347,18 @@ impl System {
         noise: Option<f64>,
         seed: u64,
     ) -> PyResult<crate::run::Trajectory> {
+        let (hybrid, hysteresis) = match hybrid {
+            Some(HybridSwitch::At(eps)) => (Some(eps), hysteresis),
+            Some(HybridSwitch::Band(eps_in, eps_out)) if hysteresis.is_none() => {
+                (Some(eps_in), Some(eps_out))
+            }
+            Some(HybridSwitch::Band(..)) => {
+                return Err(PyValueError::new_err(
+                    "give the hysteresis band once: hybrid=(eps_in, eps_out) or hysteresis=",
+                ))
+            }
+            None => (None, hysteresis),
+        };
         let settings = crate::run::Settings {
             xi0: vector3(xi0, "xi0")?,
             horizon,

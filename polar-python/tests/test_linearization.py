@@ -13,7 +13,8 @@ import polar_controller as pc
 def test_the_linearisation_is_eqs_44_to_46(k1, k2, c):
     lin = pc.linearization(k1, k2, c)
     H, eigenvalues, omega0, zeta = lin  # unpacks as four values
-    assert lin.H is H and lin.eigenvalues is eigenvalues
+    assert lin.H is H and lin.eigenvalues is eigenvalues and lin["zeta"] == zeta
+    assert dict(lin)["omega0"] == omega0
     assert_allclose(H, [[k2, -k2], [k1 + k2 * (1 + 1 / c), -k1 - k2]], rtol=1e-15)
     # the eigenvalues of H itself, computed by LAPACK, and the roots of λ² + k1 λ + k2²/c
     by_lapack = sorted(np.linalg.eigvals(H), key=lambda z: (-z.real, -z.imag))

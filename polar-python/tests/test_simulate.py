@@ -87,6 +87,15 @@ def test_a_run_has_its_samples_as_arrays(system_a):
     assert 1e-7 < run.summary["final_norm_x"] < 1e-5
 
 
+def test_a_hysteresis_band_is_a_pair_or_two_keywords(system_b):
+    pair = system_b.simulate(XI0_OMEGA, horizon=20.0, hybrid=(1e-3, 2e-3))
+    keywords = system_b.simulate(XI0_OMEGA, horizon=20.0, hybrid=1e-3, hysteresis=2e-3)
+    assert pair.summary == keywords.summary
+    assert_array_equal(pair.xi, keywords.xi)
+    with pytest.raises(ValueError, match="once"):
+        system_b.simulate(XI0_OMEGA, hybrid=(1e-3, 2e-3), hysteresis=3e-3)
+
+
 def test_the_hybrid_run_switches_to_its_local_law(system_b):
     run = system_b.simulate(XI0_OMEGA, horizon=30.0, hybrid=1e-3)
     assert set(run.mode) == {"polar", "local"}

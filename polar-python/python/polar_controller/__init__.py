@@ -39,12 +39,27 @@ __all__ = [
     "tune",
 ]
 
-Linearization = namedtuple("Linearization", ["H", "eigenvalues", "omega0", "zeta"])
-Linearization.__doc__ = """The linearised angle dynamics near α = β = β0 (eqs. 44–46).
+class Linearization(namedtuple("Linearization", ["H", "eigenvalues", "omega0", "zeta"])):
+    """The linearised angle dynamics near α = β = β0 (eqs. 44–46).
 
-H: the 2×2 matrix acting on (α̃, β̃); eigenvalues: the roots of λ² + k1 λ + k2²/c, a
-complex array, the one with the larger real part first; omega0 = k2/√c; zeta = k1√c/(2k2).
-"""
+    H: the 2×2 matrix acting on (α̃, β̃); eigenvalues: the roots of λ² + k1 λ + k2²/c, a
+    complex array, the one with the larger real part first; omega0 = k2/√c;
+    zeta = k1√c/(2k2). It unpacks as four values, and reads by attribute or by name
+    (``lin.H``, ``lin["zeta"]``).
+    """
+
+    __slots__ = ()
+
+    def __getitem__(self, key):
+        if isinstance(key, str):
+            try:
+                return getattr(self, key)
+            except AttributeError:
+                raise KeyError(key) from None
+        return super().__getitem__(key)
+
+    def keys(self):
+        return self._fields
 
 
 def linearization(k1, k2, c):
