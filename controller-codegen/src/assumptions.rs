@@ -47,10 +47,9 @@ pub(crate) fn check_constants(
         regions,
         params: values,
     } = check_region;
-    let check = quote!(::controller_core::check);
     let boxes = regions.iter().map(|region| {
         let ranges = region.iter().map(|(lo, hi)| quote!((#lo, #hi)));
-        quote!(#check::Region::new([#(#ranges),*]))
+        quote!([#(#ranges),*])
     });
     let count = regions.len();
     let params_constant = (!params.is_empty()).then(|| {
@@ -69,9 +68,10 @@ pub(crate) fn check_constants(
             /// with the paper's gains.
             pub const CHECK_TARGET: [f64; 3] = [#(#target),*];
 
-            /// The `check` block's regions of ξ, on which the generated tests check the
-            /// assumptions.
-            pub const CHECK_REGIONS: [#check::Region; #count] = [#(#boxes),*];
+            /// The `check` block's regions of ξ, each `[(lo, hi); 3]` (one range per
+            /// component; `controller_core::check::Region::new` takes one), on which
+            /// the generated tests check the assumptions.
+            pub const CHECK_REGIONS: [[(f64, f64); 3]; #count] = [#(#boxes),*];
 
             #params_constant
         }
@@ -111,7 +111,8 @@ pub(crate) fn test_module(name: &Ident, params: &[(String, ExprId)]) -> TokenStr
                     #params_argument
                 )
                 .expect("the `check` target is feasible");
-                match #check::run(condition, &system, &super::#name::CHECK_REGIONS) {
+                let regions = super::#name::CHECK_REGIONS.map(#check::Region::new);
+                match #check::run(condition, &system, &regions) {
                     ::core::result::Result::Ok(reports) => {
                         for report in reports {
                             std::println!("{report}");

@@ -19,12 +19,12 @@ pub(crate) fn check<'py>(
         Controller::A(_) => {
             let system =
                 SystemA::new(SystemA::CHECK_TARGET, Gains::PAPER).map_err(errors::config)?;
-            py.detach(|| run_all(&system, &SystemA::CHECK_REGIONS))
+            py.detach(|| run_all(&system, &SystemA::CHECK_REGIONS.map(check::Region::new)))
         }
         Controller::B(_) => {
             let system =
                 SystemB::new(SystemB::CHECK_TARGET, Gains::PAPER).map_err(errors::config)?;
-            py.detach(|| run_all(&system, &SystemB::CHECK_REGIONS))
+            py.detach(|| run_all(&system, &SystemB::CHECK_REGIONS.map(check::Region::new)))
         }
         Controller::Declared { text, .. } => {
             let law = declared::parse(text, "<spec>").map_err(errors::DeclarationError::new_err)?;
