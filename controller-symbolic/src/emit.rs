@@ -3,11 +3,11 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{quote, ToTokens};
 
-use crate::count::{count_schedule, OpCount};
+use crate::count::OpCount;
 use crate::form::Precedence;
 use crate::node::{ExprId, Node, Symbol};
-use crate::render::{BinaryOp, Target, Walker};
-use crate::schedule::{live_bindings, Binding, Schedule};
+use crate::render::{BinaryOp, Target};
+use crate::stages::{Language, Names, Stage, Stages};
 use crate::Arena;
 
 /// The module path emitted math calls go through, e.g. `::controller_core::math`.
@@ -121,53 +121,45 @@ pub fn emit(arena: &Arena, roots: &[ExprId], math: &MathPath) -> Emitted {
 /// assert_eq!(stage2.outputs[0].to_string(), "state [0] + t0");
 /// ```
 pub struct Emitter<'a> {
-    arena: &'a Arena,
-    target: Tokens<'a>,
-    groups: Vec<ExprId>,
-    bound: usize,
+    stages: Stages<'a, Tokens<'a>>,
 }
 
 impl<'a> Emitter<'a> {
     /// An emitter for nodes of `arena`, with math calls through `math`.
     pub fn new(arena: &'a Arena, math: &'a MathPath) -> Self {
-        let target = Tokens {
+        let language = Tokens {
             math,
             scalar: Scalar::F64,
-            names: vec![None; arena.len()],
-            used: vec![false; arena.len()],
-            trace: Vec::new(),
+            names: Names::new(arena.len()),
         };
         Emitter {
-            arena,
-            target,
-            groups: Vec::new(),
-            bound: 0,
+            stages: Stages::new(arena, language),
         }
     }
 
     /// Computes in `scalar` (`f64` unless told): bindings are of that type, literals
     /// within its range.
     pub fn scalar(&mut self, scalar: Scalar) {
-        self.target.scalar = scalar;
+        self.stages.language.scalar = scalar;
     }
 
     /// Whether the code emitted so far writes the name [`define`](Self::define) gave `id`
     /// (or a binding of an earlier stage): an input bound only where this holds is never
     /// an unused variable.
     pub fn is_used(&self, id: ExprId) -> bool {
-        self.target.used[id.index()]
+        self.stages.language.names.used[id.index()]
     }
 
     /// Lets later stages write a sum (product) with one of `groups`, sums (products) of
     /// some of its operands, in their place: a group shared by several sums is computed
     /// once. [`common_operands`](crate::common_operands) finds such groups.
     pub fn share(&mut self, groups: &[ExprId]) {
-        self.groups.extend_from_slice(groups);
+        self.stages.share(groups);
     }
 
     /// Makes `id` available as `tokens`: later stages write `tokens` for it.
     pub fn define(&mut self, id: ExprId, tokens: TokenStream) {
-        self.target.names[id.index()] = Some(tokens);
+        self.stages.define(id, tokens);
     }
 
     /// The next stage: bindings for the shared nodes of `roots` not yet available, and
@@ -179,54 +171,11 @@ impl<'a> Emitter<'a> {
     /// [`emit`](Self::emit) for a stage followed by one computing `later`: a node both
     /// use is bound in this stage, and the later one writes its name.
     pub fn emit_before(&mut self, roots: &[ExprId], later: &[ExprId]) -> Emitted {
-        let known: Vec<bool> = self.target.names.iter().map(Option::is_some).collect();
-        let schedule = Schedule::with_known(
-            self.arena,
-            roots,
-            Binding::Shared,
-            &known,
-            &self.groups,
-            later,
-        );
-        let mut walker = Walker {
-            arena: self.arena,
-            schedule: &schedule,
-            target: &mut self.target,
-        };
-        // each binding with the names it writes, so that one no output needs is dropped
-        // (a reciprocal a product divides by instead)
-        let mut written = Vec::new();
-        for id in schedule.bound_nodes() {
-            let value = walker.definition(id);
-            let refs = core::mem::take(&mut walker.target.trace);
-            let name = Ident::new(&format!("t{}", self.bound), Span::mixed_site());
-            self.bound += 1;
-            let scalar = walker.target.scalar.ident();
-            written.push((id, quote!(let #name: #scalar = #value;), refs));
-            walker.target.names[id.index()] = Some(name.into_token_stream());
-        }
-        let outputs = roots
-            .iter()
-            .map(|&root| walker.reference(root, Precedence::Sum))
-            .collect();
-        let output_refs = core::mem::take(&mut walker.target.trace);
-        let live = live_bindings(
-            written.iter().map(|(id, _, refs)| (*id, refs.as_slice())),
-            &output_refs,
-            !later.is_empty(),
-        );
-        let mut bindings = Vec::new();
-        for (id, binding, _) in written {
-            if live.contains(&id) {
-                bindings.push(binding);
-            } else {
-                self.target.names[id.index()] = None;
-            }
-        }
-        for id in &live {
-            self.target.used[id.index()] = true;
-        }
-        let count = count_schedule(self.arena, &schedule, roots, !later.is_empty());
+        let Stage {
+            bindings,
+            outputs,
+            count,
+        } = self.stages.emit_before(roots, later);
         Emitted {
             bindings,
             outputs,
@@ -239,20 +188,32 @@ impl<'a> Emitter<'a> {
 struct Tokens<'a> {
     math: &'a MathPath,
     scalar: Scalar,
-    names: Vec<Option<TokenStream>>,
-    /// Which names the emitted code writes.
-    used: Vec<bool>,
-    /// The names written since last taken.
-    trace: Vec<ExprId>,
+    names: Names<TokenStream>,
+}
+
+impl Language for Tokens<'_> {
+    type Code = TokenStream;
+
+    fn names(&mut self) -> &mut Names<TokenStream> {
+        &mut self.names
+    }
+
+    fn binding_name(&self, index: usize) -> TokenStream {
+        Ident::new(&format!("t{index}"), Span::mixed_site()).into_token_stream()
+    }
+
+    fn binding(&self, name: &TokenStream, value: TokenStream) -> TokenStream {
+        let scalar = self.scalar.ident();
+        quote!(let #name: #scalar = #value;)
+    }
 }
 
 impl Target for &mut Tokens<'_> {
     type Out = TokenStream;
 
     fn named(&mut self, arena: &Arena, id: ExprId) -> TokenStream {
-        if let Some(name) = &self.names[id.index()] {
-            self.trace.push(id);
-            return name.clone();
+        if let Some(name) = self.names.write(id) {
+            return name;
         }
         match arena.node(id) {
             Node::Var(symbol) => variable(arena, *symbol),

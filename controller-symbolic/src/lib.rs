@@ -46,6 +46,7 @@ pub mod parse;
 mod print;
 mod render;
 mod schedule;
+mod stages;
 mod subst;
 
 pub use arena::Arena;
