@@ -130,7 +130,7 @@ pub(crate) fn test_module(name: &Ident, params: &[(String, ExprId)]) -> TokenStr
 /// `SystemA` → `system_a`, `SystemAReversed` → `system_a_reversed`, `HTTPServer` →
 /// `http_server`: a word starts at an uppercase letter after a lowercase one or a digit,
 /// or before a lowercase one after an uppercase one.
-fn snake_case(name: &str) -> String {
+pub(crate) fn snake_case(name: &str) -> String {
     let chars: Vec<char> = name.chars().collect();
     let mut snake = String::with_capacity(name.len() + 4);
     for (i, &ch) in chars.iter().enumerate() {

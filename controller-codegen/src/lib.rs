@@ -18,12 +18,14 @@ mod derive;
 mod docs;
 mod errors;
 mod expand;
+mod export_c;
 pub mod interpret;
 mod lower;
 mod pipeline;
 mod spec;
 
 pub use assumptions::GENERATED_TESTS;
+pub use export_c::CExport;
 
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -46,6 +48,19 @@ pub fn polar_controller(input: TokenStream) -> TokenStream {
 /// with its span).
 pub fn try_expand(input: TokenStream) -> syn::Result<TokenStream> {
     expand(&syn::parse2(input)?)
+}
+
+/// The declaration `input` (the body of a `polar_controller!` block) exported as C99:
+/// `<name>.h` and `<name>.c` computing the same law from the same schedule as the
+/// generated Rust, in `double` and `float`.
+///
+/// # Errors
+///
+/// Every error the macro would report.
+pub fn export_c(input: TokenStream) -> syn::Result<CExport> {
+    let declaration: ast::Declaration = syn::parse2(input)?;
+    let law = pipeline::derive_law(&declaration)?;
+    Ok(export_c::export(&law, &declaration.name.to_string()))
 }
 
 /// The items for a parsed declaration.

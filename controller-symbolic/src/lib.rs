@@ -32,6 +32,7 @@
 
 mod arena;
 mod build;
+pub mod c;
 mod common;
 mod count;
 mod diff;

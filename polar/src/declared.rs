@@ -19,6 +19,25 @@ use controller_core::{
 ///
 /// Text that is not a declaration, or a declaration the macro would reject.
 pub fn parse(text: &str, origin: &str) -> Result<Interpreter, String> {
+    read(text, origin, Interpreter::new)
+}
+
+/// The declaration in `text` exported as C99 (`polar export --lang c`): `<name>.h` and
+/// `<name>.c`, the same law from the same schedule as the macro's Rust.
+///
+/// # Errors
+///
+/// As [`parse`].
+pub fn export_c(text: &str, origin: &str) -> Result<controller_codegen::CExport, String> {
+    read(text, origin, controller_codegen::export_c)
+}
+
+/// `text` as tokens, given to `stage`; its errors at `origin:line:column`.
+fn read<T>(
+    text: &str,
+    origin: &str,
+    stage: impl FnOnce(proc_macro2::TokenStream) -> syn::Result<T>,
+) -> Result<T, String> {
     let at = |span: proc_macro2::Span| {
         let start = span.start();
         format!("{origin}:{}:{}", start.line, start.column + 1)
@@ -26,7 +45,7 @@ pub fn parse(text: &str, origin: &str) -> Result<Interpreter, String> {
     let tokens: proc_macro2::TokenStream = text
         .parse()
         .map_err(|error: proc_macro2::LexError| format!("{}: {error}", at(error.span())))?;
-    Interpreter::new(tokens).map_err(|errors| {
+    stage(tokens).map_err(|errors| {
         errors
             .into_iter()
             .map(|error| format!("{}: {error}", at(error.span())))

@@ -759,3 +759,73 @@ fn reproduce_writes_every_run_as_csv_quietly() {
         assert_eq!(modes.into_iter().collect::<Vec<_>>(), expected, "{name}");
     }
 }
+
+#[test]
+fn export_writes_the_header_and_source_of_a_system_or_a_file() {
+    let dir = scratch("export");
+    let by_name = polar(&[
+        "export",
+        "--system",
+        "b",
+        "--lang",
+        "c",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(by_name.status.success(), "{}", stderr(&by_name));
+    let header = std::fs::read_to_string(dir.join("system_b.h")).unwrap();
+    assert!(header
+        .contains("int system_b_control(const system_b_t *ctl, const double xi[3], double u[2]);"));
+    assert!(header.contains("int system_b_init_f32(system_b_f32_t *ctl, const float target[3]"));
+    let spec = concat!(env!("CARGO_MANIFEST_DIR"), "/specs/system_b.polar");
+    let from_file = polar(&[
+        "export",
+        "--spec",
+        spec,
+        "--lang",
+        "c",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(from_file.status.success(), "{}", stderr(&from_file));
+    // the file declares System B: the same export
+    assert_eq!(
+        std::fs::read_to_string(dir.join("system_b.h")).unwrap(),
+        header
+    );
+    assert!(std::fs::read_to_string(dir.join("system_b.c"))
+        .unwrap()
+        .contains("system_b_law_check"));
+}
+
+#[test]
+fn export_of_a_bad_declaration_says_where() {
+    let dir = scratch("export-bad");
+    let spec = dir.join("broken.polar");
+    std::fs::write(&spec, "struct Broken { state: [a, b, c], g1: [0, 0, 0] }").unwrap();
+    let output = polar(&[
+        "export",
+        "--spec",
+        spec.to_str().unwrap(),
+        "--lang",
+        "c",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(3));
+    assert!(
+        stderr(&output).contains("broken.polar:1:"),
+        "{}",
+        stderr(&output)
+    );
+    let unknown = polar(&[
+        "export",
+        "--system",
+        "a",
+        "--lang",
+        "fortran",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(unknown.status.code(), Some(2));
+}

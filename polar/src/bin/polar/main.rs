@@ -6,6 +6,7 @@ mod analyze;
 mod args;
 mod check;
 mod compare;
+mod export;
 mod park;
 mod reproduce;
 mod robots;
@@ -56,6 +57,9 @@ enum Command {
     /// The robots declared as published: the unicycle by both routes, what each Ω
     /// allows, and the hopping robot in flight; their figures.
     Robots(robots::Args),
+    /// Export a declaration (or System A or B) as C99: `<name>.h` and `<name>.c`, the
+    /// same law from the same schedule as the generated Rust, in double and float.
+    Export(export::Args),
 }
 
 fn main() -> ExitCode {
@@ -68,6 +72,7 @@ fn main() -> ExitCode {
         Command::Sampled(args) => sampled::run_sweep(&args),
         Command::Park(args) => park::run(&args),
         Command::Robots(args) => robots::run(&args),
+        Command::Export(args) => export::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
