@@ -370,8 +370,8 @@ fn control_inputs(law: &Derivation, measured: Measured, input: &Ident) -> Inputs
     }
 }
 
-/// The local names of the polar stage's outputs.
-const POLAR_NAMES: [&str; 7] = [
+/// The local names of the polar stage's outputs (the C export's too).
+pub(crate) const POLAR_NAMES: [&str; 7] = [
     "rho_alpha",
     "rho_beta",
     "cos_beta_alpha",

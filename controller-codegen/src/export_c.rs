@@ -12,6 +12,7 @@ use controller_symbolic::{ExprId, Scalar};
 
 use crate::assumptions::snake_case;
 use crate::derive::Derivation;
+use crate::expand::POLAR_NAMES;
 
 /// A declaration exported as C: `<stem>.h` and `<stem>.c`.
 #[derive(Clone, Debug)]
@@ -450,17 +451,6 @@ fn init_function(law: &Derivation, names: &Names, scalar: Scalar) -> String {
         ok = names.ok(),
     )
 }
-
-/// The local names of the polar stage's outputs, as in the Rust.
-const POLAR_NAMES: [&str; 7] = [
-    "rho_alpha",
-    "rho_beta",
-    "cos_beta_alpha",
-    "x2",
-    "x3",
-    "g22",
-    "g23",
-];
 
 /// `<stem>_control[_f32]`: the checks of the state, the polar stage and its checks, then
 /// u1 (31), u2 (27) and the checks of the law, as the generated Rust `control` runs them.

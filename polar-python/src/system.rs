@@ -79,45 +79,34 @@ pub(crate) fn gains(k1: f64, k2: f64, m: i64, c: f64) -> PyResult<Gains> {
     Ok(gains)
 }
 
-#[pymethods]
-impl PySystemA {
-    #[new]
-    #[pyo3(signature = (target, k1 = 3.0, k2 = 1.0, m = 3, c = 0.5))]
-    fn new(
-        target: &Bound<'_, PyAny>,
-        k1: f64,
-        k2: f64,
-        m: i64,
-        c: f64,
-    ) -> PyResult<PyClassInitializer<Self>> {
-        let target = vector3(target, "target")?;
-        let system = systems::SystemA::new(target, gains(k1, k2, m, c)?).map_err(errors::config)?;
-        let base = System {
-            controller: Controller::A(system),
-        };
-        Ok(PyClassInitializer::from(base).add_subclass(PySystemA))
-    }
+/// The `#[new]` of a paper's system: `$py` a subclass of [`System`] for `$system`.
+macro_rules! paper_system {
+    ($py:ident, $system:ident, $variant:ident) => {
+        #[pymethods]
+        impl $py {
+            #[new]
+            #[pyo3(signature = (target, k1 = 3.0, k2 = 1.0, m = 3, c = 0.5))]
+            fn new(
+                target: &Bound<'_, PyAny>,
+                k1: f64,
+                k2: f64,
+                m: i64,
+                c: f64,
+            ) -> PyResult<PyClassInitializer<Self>> {
+                let target = vector3(target, "target")?;
+                let system =
+                    systems::$system::new(target, gains(k1, k2, m, c)?).map_err(errors::config)?;
+                let base = System {
+                    controller: Controller::$variant(system),
+                };
+                Ok(PyClassInitializer::from(base).add_subclass($py))
+            }
+        }
+    };
 }
 
-#[pymethods]
-impl PySystemB {
-    #[new]
-    #[pyo3(signature = (target, k1 = 3.0, k2 = 1.0, m = 3, c = 0.5))]
-    fn new(
-        target: &Bound<'_, PyAny>,
-        k1: f64,
-        k2: f64,
-        m: i64,
-        c: f64,
-    ) -> PyResult<PyClassInitializer<Self>> {
-        let target = vector3(target, "target")?;
-        let system = systems::SystemB::new(target, gains(k1, k2, m, c)?).map_err(errors::config)?;
-        let base = System {
-            controller: Controller::B(system),
-        };
-        Ok(PyClassInitializer::from(base).add_subclass(PySystemB))
-    }
-}
+paper_system!(PySystemA, SystemA, A);
+paper_system!(PySystemB, SystemB, B);
 
 /// The law at every row of `states`, into `u` (two per row) and `ok`; a row where the
 /// controller is not defined is NaN in `u` and false in `ok`.

@@ -20,6 +20,19 @@ XI0_OMEGA = [1.0, 4.0, 6.0]
 XI0_OPPOSITE = [1.0, -1.0, 2.0]
 
 
+# System A with the third field scaled by a parameter: System A itself at b = 1
+PARAMETRISED = """
+struct Scaled {
+    params: [b],
+    state: [xi1, xi2, xi3],
+    g1: [1, 0, 0],
+    g2: [0, 1, b * xi1],
+    gamma: |alpha, beta| tan(beta) - tan(alpha),
+    omega: (-PI / 2, PI / 2),
+}
+"""
+
+
 def spec_text(name):
     return (SPECS / name).read_text()
 

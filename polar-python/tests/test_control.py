@@ -7,7 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import polar_controller as pc
-from conftest import TARGET, XI0_OMEGA, spec_text, states_around
+from conftest import PARAMETRISED, TARGET, XI0_OMEGA, spec_text, states_around
 import paper
 
 GAINS = [
@@ -99,16 +99,7 @@ def test_the_properties_say_what_the_controller_is():
 
 
 def test_parameters_of_a_declaration_are_given_by_name():
-    text = """
-    struct Scaled {
-        params: [b],
-        state: [xi1, xi2, xi3],
-        g1: [1, 0, 0],
-        g2: [0, 1, b * xi1],
-        gamma: |alpha, beta| tan(beta) - tan(alpha),
-        omega: (-PI / 2, PI / 2),
-    }
-    """
+    text = PARAMETRISED
     # with b = 1 it is System A
     scaled = pc.System.from_spec(text, TARGET, params={"b": 1.0})
     assert scaled.params == {"b": 1.0}

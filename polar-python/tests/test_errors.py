@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import polar_controller as pc
-from conftest import SPECS, TARGET, spec_text
+from conftest import PARAMETRISED, SPECS, TARGET, spec_text
 
 
 @pytest.mark.parametrize(
@@ -94,16 +94,6 @@ def test_a_declaration_that_is_not_one_says_where():
         pc.System.from_spec("struct {", TARGET)
 
 
-PARAMETRISED = """
-struct Scaled {
-    params: [b],
-    state: [xi1, xi2, xi3],
-    g1: [1, 0, 0],
-    g2: [0, 1, b * xi1],
-    gamma: |alpha, beta| tan(beta) - tan(alpha),
-    omega: (-PI / 2, PI / 2),
-}
-"""
 
 
 def test_parameters_missing_unknown_or_not_numbers_are_named():

@@ -9,18 +9,8 @@ import pytest
 from numpy.testing import assert_array_equal
 
 import polar_controller as pc
-from conftest import TARGET, spec_text, states_around
+from conftest import PARAMETRISED, TARGET, spec_text, states_around
 
-PARAMETRISED = """
-struct Scaled {
-    params: [b],
-    state: [xi1, xi2, xi3],
-    g1: [1, 0, 0],
-    g2: [0, 1, b * xi1],
-    gamma: |alpha, beta| tan(beta) - tan(alpha),
-    omega: (-PI / 2, PI / 2),
-}
-"""
 
 
 @pytest.mark.parametrize(
