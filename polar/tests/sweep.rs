@@ -172,3 +172,74 @@ fn polar_sweep_on_one_thread_quietly() {
         serde_json::from_str(&std::fs::read_to_string(dir.join("sweep.json")).unwrap()).unwrap();
     assert_eq!(json["threads"], 1);
 }
+
+/// System B read from polar/specs, derived and interpreted at run time.
+fn declared_system_b() -> polar::declared::Declared {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/specs/system_b.polar");
+    let law = polar::declared::parse(&std::fs::read_to_string(path).unwrap(), path).unwrap();
+    polar::declared::Declared::new(law, TARGET, Settings::PAPER.gains).unwrap()
+}
+
+#[test]
+fn a_declared_system_sweeps_as_the_compiled_one() {
+    let grid = Grid::new(
+        Plane::Xi2Xi3 {
+            xi1: 1.0,
+            half_width: 4.0,
+        },
+        7,
+        TARGET,
+    );
+    for law in [Law::Original, hybrid()] {
+        let compiled = sweep(SystemKind::B, law, &grid, &quick(), || {}).unwrap();
+        let declared = declared_system_b();
+        let interpreted =
+            polar::sweep::sweep_system(&declared, "SystemB", true, law, &grid, &quick(), || {});
+        assert_eq!(interpreted.system, "SystemB");
+        assert_eq!(interpreted.omega, compiled.omega);
+        for (c, d) in compiled.cells.iter().zip(&interpreted.cells) {
+            assert_eq!(c.outcome.category(), d.outcome.category(), "at {:?}", c.xi0);
+            if let (Outcome::Converged { t: tc }, Outcome::Converged { t: td }) =
+                (&c.outcome, &d.outcome)
+            {
+                approx::assert_abs_diff_eq!(*tc, *td, epsilon = 1e-6);
+            }
+        }
+    }
+}
+
+#[test]
+fn sweep_takes_a_declaration_from_a_file() {
+    let dir = scratch("spec");
+    let spec = concat!(env!("CARGO_MANIFEST_DIR"), "/specs/system_a.polar");
+    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args([
+            "sweep",
+            "--spec",
+            spec,
+            "--resolution",
+            "4",
+            "--horizon",
+            "5",
+            "--quiet",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("sweep.json")).unwrap()).unwrap();
+    let systems: Vec<&str> = json["sweeps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["system"].as_str().unwrap())
+        .collect();
+    assert_eq!(systems, ["SystemA", "SystemA"]);
+    assert!(dir.join("SystemA_original.svg").exists() && dir.join("SystemA_hybrid.csv").exists());
+}

@@ -11,8 +11,10 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
 use super::{render, write, Area, PlotError, FONT};
-use crate::experiments::{SystemKind, XI0_OMEGA, XI0_OPPOSITE};
-use crate::sweep::{boundaries, omega, Axis, Category, Grid, Outcome, Plane, Sweep};
+use controller_core::angle::Omega;
+
+use crate::experiments::{XI0_OMEGA, XI0_OPPOSITE};
+use crate::sweep::{boundaries, Axis, Category, Grid, Outcome, Plane, Sweep};
 
 /// Size of the heat map in pixels.
 const HEATMAP_SIZE: (u32, u32) = (1150, 850);
@@ -80,7 +82,7 @@ impl Ranged for Ticked {
 /// [`PlotError`] if the figure cannot be drawn or `path` cannot be written.
 pub fn heatmap(path: &Path, sweep: &Sweep, times: Range<f64>) -> Result<(), PlotError> {
     let title = format!(
-        "Region of attraction: System {:?}, {} law",
+        "Region of attraction: System {}, {} law",
         sweep.system,
         crate::sweep::law_name(sweep.law)
     );
@@ -206,8 +208,8 @@ fn draw_cells(
 }
 
 /// The angles bounding Ω and Ω′ inside (−π, π): ±π is the frame already.
-fn boundary_angles(system: SystemKind) -> Vec<f64> {
-    let mut angles = boundaries(omega(system));
+fn boundary_angles(omega: Omega) -> Vec<f64> {
+    let mut angles = boundaries(omega);
     angles.retain(|a| a.abs() < PI - 1e-9);
     angles
 }
@@ -216,7 +218,7 @@ fn boundary_angles(system: SystemKind) -> Vec<f64> {
 fn draw_guides(chart: &mut MapChart<'_, '_>, sweep: &Sweep) -> Result<(), PlotError> {
     let [across, up] = sweep.grid.axes();
     let target = sweep.grid.target;
-    let segments: Vec<[(f64, f64); 2]> = boundary_angles(sweep.system)
+    let segments: Vec<[(f64, f64); 2]> = boundary_angles(sweep.omega)
         .into_iter()
         .map(|alpha| match sweep.grid.plane {
             Plane::Xi1Alpha { .. } => [(across.lo, alpha), (across.hi, alpha)],

@@ -50,5 +50,6 @@ pub use report::{
     TimeStats,
 };
 pub use run::{
-    error_kind, law_name, outcome, sweep, Category, Cell, Infeasible, Outcome, Settings, Sweep,
+    error_kind, law_name, outcome, sweep, sweep_system, Category, Cell, Infeasible, Outcome,
+    Settings, Sweep,
 };

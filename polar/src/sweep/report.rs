@@ -9,9 +9,8 @@ use controller_core::simulate::{Coordinates, Law};
 use controller_core::Gains;
 use serde::Serialize;
 
-use super::grid::{distance_to_boundary, omega, Axis, Grid, Plane};
+use super::grid::{distance_to_boundary, Axis, Grid, Plane};
 use super::run::{error_kind, law_name, Category, Cell, Outcome, Settings, Sweep};
-use crate::experiments::SystemKind;
 
 /// The span of the times to converge over several sweeps, in whole seconds (the whole
 /// horizon if none converged): one colour scale for all their heat maps.
@@ -162,8 +161,8 @@ const BANDS: [(&str, f64); 5] = [
 /// One sweep's results, for `sweep.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct SweepReport {
-    /// `"A"` or `"B"`.
-    pub system: SystemKind,
+    /// `"A"` or `"B"`, or the name of a system declared at run time.
+    pub system: String,
     /// `original` or `hybrid`.
     pub law: &'static str,
     /// The hybrid dead zone ε (null for the original law).
@@ -220,7 +219,7 @@ impl Sweep {
         let fraction = |n: usize| n as f64 / total;
         let feasible = self.cells.len() - counts.infeasible;
         SweepReport {
-            system: self.system,
+            system: self.system.clone(),
             law: law_name(self.law),
             hybrid_eps: match self.law {
                 Law::Hybrid(h) => Some(h.eps_in),
@@ -263,7 +262,7 @@ impl Sweep {
     }
 
     fn failures(&self) -> Failures {
-        let omega = omega(self.system);
+        let omega = self.omega;
         let failed = self.cells.iter().filter(|c| {
             matches!(
                 c.outcome.category(),
@@ -304,7 +303,7 @@ impl Sweep {
     }
 
     fn boundary_bins(&self) -> Vec<BoundaryBin> {
-        let omega = omega(self.system);
+        let omega = self.omega;
         let feasible: Vec<(f64, &Cell)> = self
             .cells
             .iter()

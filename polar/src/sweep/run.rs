@@ -8,6 +8,8 @@ use controller_core::{ConfigError, ControlError, Gains, PolarSystem};
 use rayon::prelude::*;
 
 use super::grid::{alpha_of, Grid};
+use controller_core::angle::Omega;
+
 use crate::experiments::SystemKind;
 use systems::{SystemA, SystemB};
 
@@ -281,8 +283,10 @@ pub struct Cell {
 /// A finished sweep of one system under one law.
 #[derive(Clone, Debug)]
 pub struct Sweep {
-    /// The system.
-    pub system: SystemKind,
+    /// The system's name: `A` or `B` for the paper's, the declared name otherwise.
+    pub system: String,
+    /// Its design arc Ω.
+    pub omega: Omega,
     /// The law.
     pub law: Law,
     /// The grid.
@@ -295,7 +299,8 @@ pub struct Sweep {
     pub wall_time: f64,
 }
 
-/// Runs every cell of `grid`, in parallel on rayon's pool, calling `progress` after each.
+/// Runs every cell of `grid` for System A or B, in parallel on rayon's pool, calling
+/// `progress` after each.
 ///
 /// # Errors
 ///
@@ -307,35 +312,65 @@ pub fn sweep(
     settings: &Settings,
     progress: impl Fn() + Sync,
 ) -> Result<Sweep, ConfigError> {
-    let started = Instant::now();
     let (target, gains) = (grid.target, settings.gains);
+    let name = format!("{system:?}");
     let sign_condition = has_sign_condition(system);
-    let cells = match system {
+    Ok(match system {
         SystemKind::A => {
             let system = SystemA::new(target, gains)?;
-            run_cells(
-                &runner(&system, law, settings, sign_condition),
+            sweep_system(
+                &system,
+                &name,
+                sign_condition,
+                law,
                 grid,
-                &progress,
+                settings,
+                progress,
             )
         }
         SystemKind::B => {
             let system = SystemB::new(target, gains)?;
-            run_cells(
-                &runner(&system, law, settings, sign_condition),
+            sweep_system(
+                &system,
+                &name,
+                sign_condition,
+                law,
                 grid,
-                &progress,
+                settings,
+                progress,
             )
         }
-    };
-    Ok(Sweep {
-        system,
+    })
+}
+
+/// Runs every cell of `grid` for `system` (built for the grid's target and the settings'
+/// gains), named `name`, in parallel on rayon's pool, calling `progress` after each;
+/// `sign_condition` marks the starts with sgn ξ1(0) ≠ sgn ξd1 infeasible (System B's
+/// eq. 70).
+pub fn sweep_system<S: PolarSystem + Sync>(
+    system: &S,
+    name: &str,
+    sign_condition: bool,
+    law: Law,
+    grid: &Grid,
+    settings: &Settings,
+    progress: impl Fn() + Sync,
+) -> Sweep {
+    let started = Instant::now();
+    let cells = run_cells(
+        &runner(system, law, settings, sign_condition),
+        grid,
+        &progress,
+    );
+    Sweep {
+        system: name.to_owned(),
+        omega: system.omega(),
         law,
         grid: *grid,
         settings: *settings,
         cells,
         wall_time: started.elapsed().as_secs_f64(),
-    })
+    }
 }
 
 fn runner<'a, S>(

@@ -45,3 +45,18 @@ impl From<CoordinatesName> for Coordinates {
         }
     }
 }
+
+/// `NAME=VALUE`, the value a finite number.
+pub(crate) fn parse_param(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("`{text}`: expected NAME=VALUE, e.g. m=1.5"))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}`: `{value}` is not a number"))?;
+    if !value.is_finite() {
+        return Err(format!("`{text}`: the value must be finite"));
+    }
+    Ok((name.trim().to_owned(), value))
+}

@@ -39,7 +39,7 @@ pub(crate) struct Args {
     spec: Option<PathBuf>,
     /// A value for a parameter the --spec declaration declares, `NAME=VALUE`; once per
     /// parameter.
-    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = parse_param, requires = "spec")]
+    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = crate::args::parse_param, requires = "spec")]
     params: Vec<(String, f64)>,
     /// The initial state ξ(0), e.g. `1,4,6` (or `-1,4,6`).
     #[arg(long, allow_hyphen_values = true)]
@@ -115,21 +115,6 @@ pub(crate) struct Args {
     /// Write the four-panel figure here.
     #[arg(long)]
     svg: Option<PathBuf>,
-}
-
-/// `NAME=VALUE`, the value a finite number.
-fn parse_param(text: &str) -> Result<(String, f64), String> {
-    let (name, value) = text
-        .split_once('=')
-        .ok_or_else(|| format!("`{text}`: expected NAME=VALUE, e.g. m=1.5"))?;
-    let value: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("`{text}`: `{value}` is not a number"))?;
-    if !value.is_finite() {
-        return Err(format!("`{text}`: the value must be finite"));
-    }
-    Ok((name.trim().to_owned(), value))
 }
 
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {

@@ -9,10 +9,13 @@ use std::time::Instant;
 
 use controller_core::hybrid::Hybrid;
 use controller_core::simulate::Law;
+use controller_core::ControlledSystem;
+use polar::declared::{self, Declared};
 use polar::experiments::SystemKind;
 use polar::plot;
 use polar::sweep::{
-    law_name, sweep, time_span, Category, Grid, Plane, Settings, SettingsJson, Sweep, SweepJson,
+    law_name, sweep, sweep_system, time_span, Category, Grid, Plane, Settings, SettingsJson, Sweep,
+    SweepJson,
 };
 
 use crate::args::{CoordinatesName, Vector3};
@@ -59,6 +62,14 @@ pub(crate) struct Args {
     /// The hybrid law's dead zone ε (a bare switch).
     #[arg(long, default_value_t = 1e-3)]
     eps: f64,
+    /// A declaration (the body of a `polar_controller!` block, see polar/specs/) to sweep
+    /// instead of System A and B: its law derived and interpreted at run time.
+    #[arg(long)]
+    spec: Option<PathBuf>,
+    /// A value for a parameter the --spec declaration declares, `NAME=VALUE`; once per
+    /// parameter.
+    #[arg(long = "param", value_name = "NAME=VALUE", value_parser = crate::args::parse_param, requires = "spec")]
+    params: Vec<(String, f64)>,
     /// Output directory for the heat maps, the per-cell CSVs and sweep.json.
     #[arg(long, default_value = "sweep")]
     out: PathBuf,
@@ -88,9 +99,33 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
 fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> Result<(), String> {
     let started = Instant::now();
     let mut sweeps = Vec::new();
-    for system in [SystemKind::A, SystemKind::B] {
-        for law in [Law::Original, Law::Hybrid(hybrid)] {
-            sweeps.push(run_one(system, law, grid, settings, args.quiet)?);
+    match &args.spec {
+        Some(path) => {
+            let system = declared_system(path, &args.params, grid, settings)?;
+            for law in [Law::Original, Law::Hybrid(hybrid)] {
+                let name = format!("{}, {} law", system.name(), law_name(law));
+                sweeps.push(with_progress(&name, grid, args.quiet, |progress| {
+                    Ok(sweep_system(
+                        &system,
+                        system.name(),
+                        false,
+                        law,
+                        grid,
+                        settings,
+                        progress,
+                    ))
+                })?);
+            }
+        }
+        None => {
+            for system in [SystemKind::A, SystemKind::B] {
+                for law in [Law::Original, Law::Hybrid(hybrid)] {
+                    let name = format!("System {system:?}, {} law", law_name(law));
+                    sweeps.push(with_progress(&name, grid, args.quiet, |progress| {
+                        sweep(system, law, grid, settings, progress).map_err(|e| e.to_string())
+                    })?);
+                }
+            }
         }
     }
     let wall_time = started.elapsed().as_secs_f64();
@@ -142,15 +177,30 @@ fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), String> {
     Ok((grid, settings, hybrid))
 }
 
-/// One sweep, with its progress on stderr every tenth of the grid unless `quiet`.
-fn run_one(
-    system: SystemKind,
-    law: Law,
+/// The declaration in `path` with `params` bound, for the grid's target and the gains.
+fn declared_system(
+    path: &Path,
+    params: &[(String, f64)],
     grid: &Grid,
     settings: &Settings,
+) -> Result<Declared, String> {
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {origin}: {e}"))?;
+    let mut law = declared::parse(&text, &origin)?;
+    let params: Vec<(&str, f64)> = params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    law.bind_params(&params)
+        .map_err(|e| format!("{e} (give it with --param NAME=VALUE)"))?;
+    Declared::new(law, grid.target, settings.gains).map_err(|e| e.to_string())
+}
+
+/// One sweep named `name`, run by `run` with a progress callback that reports on stderr
+/// every tenth of the grid unless `quiet`.
+fn with_progress(
+    name: &str,
+    grid: &Grid,
     quiet: bool,
+    run: impl FnOnce(&(dyn Fn() + Sync)) -> Result<Sweep, String>,
 ) -> Result<Sweep, String> {
-    let name = format!("System {system:?}, {} law", law_name(law));
     let total = grid.cell_count();
     let step = total.div_ceil(10);
     let done = AtomicUsize::new(0);
@@ -166,7 +216,7 @@ fn run_one(
             );
         }
     };
-    let result = sweep(system, law, grid, settings, progress).map_err(|e| e.to_string())?;
+    let result = run(&progress)?;
     if !quiet {
         eprintln!("  {name}: done in {:.1} s", result.wall_time);
     }
@@ -175,7 +225,7 @@ fn run_one(
 
 /// The file stem of a sweep: `A_original`.
 fn stem(sweep: &Sweep) -> String {
-    format!("{:?}_{}", sweep.system, law_name(sweep.law))
+    format!("{}_{}", sweep.system, law_name(sweep.law))
 }
 
 fn write_outputs(
@@ -216,7 +266,7 @@ fn table(sweeps: &[Sweep], wall_time: f64) -> String {
         let percent =
             |v: Option<f64>| v.map_or("—".to_owned(), |v| format!("{:.1} %", 100.0 * v));
         text += &format!(
-            "| {:?} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1} s |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {:.1} s |\n",
             sweep.system,
             report.law,
             count(Category::Converged),
@@ -232,7 +282,7 @@ fn table(sweeps: &[Sweep], wall_time: f64) -> String {
         );
     }
     let mut laws = Vec::new();
-    for sweep in sweeps.iter().filter(|s| s.system == SystemKind::A) {
+    for sweep in sweeps.iter().filter(|s| s.system == sweeps[0].system) {
         laws.push(format!("{} law: {}", law_name(sweep.law), sweep.goal()));
     }
     text += &format!("\nconverged means, for the {}", laws.join("; for the "));
