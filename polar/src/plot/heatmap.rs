@@ -415,8 +415,11 @@ mod tests {
 
     #[test]
     fn boundaries_of_omega_and_its_opposite() {
-        assert_eq!(boundary_angles(SystemKind::A), vec![-PI / 2.0, PI / 2.0]);
-        let b = boundary_angles(SystemKind::B);
+        assert_eq!(
+            boundary_angles(systems::SystemA::OMEGA),
+            vec![-PI / 2.0, PI / 2.0]
+        );
+        let b = boundary_angles(systems::SystemB::OMEGA);
         assert_eq!(b.len(), 3, "{b:?}");
     }
 
