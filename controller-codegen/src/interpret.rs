@@ -7,6 +7,7 @@ use proc_macro2::TokenStream;
 
 use crate::derive::Derivation;
 use crate::lower::CheckRegion;
+use crate::program::ControlPrograms;
 
 /// A box of states: `(lo, hi)` for each component of ξ.
 pub type Ranges = [(f64, f64); 3];
@@ -50,6 +51,8 @@ pub struct Interpreter {
     /// β0 from ξd.
     beta0: Tape,
     slots: Slots,
+    /// The law as register programs, for a back end that compiles it.
+    programs: ControlPrograms,
     symbols: usize,
     omega: (f64, f64),
     check: Option<CheckRegion>,
@@ -133,12 +136,19 @@ impl Interpreter {
                 error: law.error_vars.map(slot),
                 params: system.params.iter().map(|(_, var)| slot(*var)).collect(),
             },
+            programs: crate::program::programs(law),
             symbols: arena.symbol_count(),
             omega: law.system.omega,
             check: law.system.check.clone(),
             param_names: system.params.iter().map(|(name, _)| name.clone()).collect(),
             param_values: vec![f64::NAN; system.params.len()],
         }
+    }
+
+    /// The law as register programs, from the schedule the macro emits: what a JIT
+    /// compiles (the inputs in [`slot`](crate::program::slot)'s layout).
+    pub fn programs(&self) -> &ControlPrograms {
+        &self.programs
     }
 
     /// The name of the declared struct.

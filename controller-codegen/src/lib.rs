@@ -22,6 +22,7 @@ mod export_c;
 pub mod interpret;
 mod lower;
 mod pipeline;
+pub mod program;
 mod spec;
 
 pub use assumptions::GENERATED_TESTS;

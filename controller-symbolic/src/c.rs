@@ -208,12 +208,12 @@ impl Language for Text {
         &mut self.names
     }
 
-    fn binding_name(&self, index: usize) -> String {
-        format!("t{index}")
-    }
-
-    fn binding(&self, name: &String, value: String) -> String {
-        format!("const {} {name} = {value};", c_type(self.scalar))
+    fn bind(&mut self, index: usize, value: String) -> (String, String) {
+        let name = format!("t{index}");
+        (
+            format!("const {} {name} = {value};", c_type(self.scalar)),
+            name,
+        )
     }
 }
 

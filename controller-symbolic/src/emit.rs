@@ -198,13 +198,13 @@ impl Language for Tokens<'_> {
         &mut self.names
     }
 
-    fn binding_name(&self, index: usize) -> TokenStream {
-        Ident::new(&format!("t{index}"), Span::mixed_site()).into_token_stream()
-    }
-
-    fn binding(&self, name: &TokenStream, value: TokenStream) -> TokenStream {
+    fn bind(&mut self, index: usize, value: TokenStream) -> (TokenStream, TokenStream) {
+        let name = Ident::new(&format!("t{index}"), Span::mixed_site());
         let scalar = self.scalar.ident();
-        quote!(let #name: #scalar = #value;)
+        (
+            quote!(let #name: #scalar = #value;),
+            name.into_token_stream(),
+        )
     }
 }
 

@@ -45,6 +45,7 @@ mod identities;
 mod node;
 pub mod parse;
 mod print;
+pub mod program;
 mod render;
 mod schedule;
 mod stages;

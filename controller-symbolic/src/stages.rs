@@ -43,10 +43,9 @@ pub(crate) trait Language {
     type Code: Clone;
     /// The names of the nodes.
     fn names(&mut self) -> &mut Names<Self::Code>;
-    /// The name of the `index`-th binding.
-    fn binding_name(&self, index: usize) -> Self::Code;
-    /// The statement binding `name` to `value`.
-    fn binding(&self, name: &Self::Code, value: Self::Code) -> Self::Code;
+    /// The `index`-th binding of `value`: the statement that binds it, and the name
+    /// later code writes for it.
+    fn bind(&mut self, index: usize, value: Self::Code) -> (Self::Code, Self::Code);
 }
 
 /// What one stage emitted.
@@ -121,9 +120,9 @@ where
         for id in schedule.bound_nodes() {
             let value = walker.definition(id);
             let refs = core::mem::take(&mut walker.target.names().trace);
-            let name = walker.target.binding_name(self.bound);
+            let (binding, name) = walker.target.bind(self.bound, value);
             self.bound += 1;
-            written.push((id, walker.target.binding(&name, value), refs));
+            written.push((id, binding, refs));
             walker.target.names().names[id.index()] = Some(name);
         }
         let outputs = roots

@@ -106,6 +106,8 @@ fn static_name(name: &str) -> &'static str {
 /// with the same feasibility checks as the generated `control` and `control_from_error`.
 pub struct Declared {
     law: Interpreter,
+    /// The law compiled to machine code, where this host allows (else interpreted).
+    compiled: Option<CompiledLaw>,
     name: &'static str,
     target: [f64; 3],
     gains: Gains,
@@ -139,8 +141,10 @@ impl Declared {
             return Err(ConfigError::Beta0OutsideOmega { beta0, omega });
         }
         let name = static_name(law.name());
+        let compiled = CompiledLaw::new(&law, &target, &gains);
         Ok(Declared {
             law,
+            compiled,
             name,
             target,
             gains,
@@ -150,9 +154,74 @@ impl Declared {
         })
     }
 
+    /// The same controller with its law interpreted, not compiled: the reference the
+    /// compiled law is held to, and what a host the JIT does not support runs.
+    ///
+    /// # Errors
+    ///
+    /// As [`Declared::new`].
+    pub fn interpreted(
+        law: Interpreter,
+        target: [f64; 3],
+        gains: Gains,
+    ) -> Result<Self, ConfigError> {
+        let mut system = Self::new(law, target, gains)?;
+        system.compiled = None;
+        Ok(system)
+    }
+
+    /// Whether the law runs as machine code compiled for this host.
+    pub fn is_compiled(&self) -> bool {
+        self.compiled.is_some()
+    }
+
     fn gains_array(&self) -> [f64; 4] {
         let g = self.gains;
         [g.k1, g.k2, f64::from(g.m), g.c]
+    }
+}
+
+/// The inputs a compiled law reads at most: ξ, ξd, the gains, the parameters, the
+/// constants (a declaration with more is interpreted).
+const MAX_INPUTS: usize = 48;
+
+/// A declaration's law compiled by `controller_jit`, with its inputs but ξ filled in.
+struct CompiledLaw {
+    jit: controller_jit::Compiled,
+    inputs: [f64; MAX_INPUTS],
+}
+
+impl CompiledLaw {
+    /// The law of `law` at `target` with `gains`, compiled; `None` where the JIT cannot
+    /// (an unsupported host) or the inputs are more than it holds.
+    fn new(law: &Interpreter, target: &[f64; 3], gains: &Gains) -> Option<Self> {
+        use controller_codegen::program::slot;
+        let programs = law.programs();
+        let first_constant = programs.first_constant();
+        if programs.control.inputs > MAX_INPUTS {
+            return None;
+        }
+        let mut inputs = [0.0; MAX_INPUTS];
+        inputs[slot::TARGET..slot::TARGET + 3].copy_from_slice(target);
+        inputs[slot::K1] = gains.k1;
+        inputs[slot::K2] = gains.k2;
+        inputs[slot::C] = gains.c;
+        inputs[slot::M] = f64::from(gains.m);
+        inputs[slot::PARAMS..first_constant].copy_from_slice(law.param_values());
+        // as the generated `new`: the constants once, from the target, gains, parameters
+        let constants = programs.constants.eval(&inputs);
+        inputs[first_constant..programs.control.inputs].copy_from_slice(&constants[1..]);
+        let jit = controller_jit::Compiled::new(&programs.control).ok()?;
+        Some(CompiledLaw { jit, inputs })
+    }
+
+    /// The program's outputs at `xi`: ρα, g22, g23, x2, x3, u1, u2, h1 g11, ∂γ/∂β.
+    fn run(&self, xi: &[f64; 3]) -> [f64; 9] {
+        let mut inputs = self.inputs;
+        inputs[..3].copy_from_slice(xi);
+        let mut outputs = [0.0; 9];
+        self.jit.run(&inputs, &mut outputs);
+        outputs
     }
 }
 
@@ -178,9 +247,21 @@ impl ControlledSystem for Declared {
         [g21, g22, g23]
     }
 
-    /// The checks of the generated `control`, in its order, then the interpreted law.
+    /// The checks of the generated `control`, in its order, and the law, compiled or
+    /// interpreted.
     fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError> {
         feasibility::state(xi)?;
+        if let Some(compiled) = &self.compiled {
+            let [rho_alpha, g22, g23, x2, x3, u1, u2, h1_g11, gamma_dbeta] = compiled.run(xi);
+            feasibility::polar(
+                &self.directions,
+                self.omega,
+                rho_alpha,
+                [g22, g23],
+                [x2, x3],
+            )?;
+            return feasibility::control(u1, u2, h1_g11, gamma_dbeta);
+        }
         let [rho_alpha, ..] = self.law.polar(xi, &self.target);
         let [_, _, g22, g23, _, _, h1_g11, gamma_dbeta, ..] = self.law.fields(xi, &self.target);
         let x = [xi[1] - self.target[1], xi[2] - self.target[2]];

@@ -2,14 +2,19 @@
 //! forms, the same law interpreted at run time, and a hand-written law with no
 //! trigonometric call; and the cost of derivation and of simulation.
 //!
+//! A declaration read at run time is measured both ways, compiled to machine code
+//! (`run_time_compiled`) and interpreted (`run_time_interpreted`), feasibility checks
+//! included as in `generated`.
+//!
 //! `cargo bench -p workspace-tests --bench control`
 
 use std::hint::black_box;
 
 use controller_codegen::interpret::Interpreter;
 use controller_core::simulate::{ClosedLoop, Output, Rk4};
-use controller_core::{Control, Gains, PolarSystem};
+use controller_core::{Control, ControlledSystem, Gains, PolarSystem};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use polar::declared::Declared;
 use polar::experiments::{catalogue, XI0_OMEGA};
 use proc_macro2::TokenStream;
 use rand::{Rng, SeedableRng};
@@ -86,6 +91,25 @@ fn bench_system<S: PolarSystem>(
                 .sum::<f64>()
         });
     });
+    // a declaration read at run time, its feasibility checks included, as `generated`:
+    // the law compiled to machine code, and interpreted
+    let read = || polar::declared::parse(declaration, name).unwrap();
+    let compiled = Declared::new(read(), TARGET, gains).unwrap();
+    assert!(compiled.is_compiled());
+    let declared_interpreted = Declared::interpreted(read(), TARGET, gains).unwrap();
+    for (label, declared) in [
+        ("run_time_compiled", &compiled),
+        ("run_time_interpreted", &declared_interpreted),
+    ] {
+        group.bench_function(label, |b| {
+            b.iter(|| {
+                states
+                    .iter()
+                    .map(|xi| black_box(declared.control(black_box(xi)).unwrap()).u1)
+                    .sum::<f64>()
+            });
+        });
+    }
     group.bench_function("interpreted", |b| {
         b.iter(|| {
             states
