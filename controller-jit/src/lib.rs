@@ -106,7 +106,7 @@ impl Compiled {
             builder.symbol(name, address);
         }
         let mut module = JITModule::new(builder);
-        let id = define(&mut module, program).map_err(|e| e.to_string())?;
+        let id = define(&mut module, program)?;
         module.finalize_definitions().map_err(|e| e.to_string())?;
         let address = module.get_finalized_function(id);
         // SAFETY: the function at `address` was compiled with the signature
@@ -137,12 +137,14 @@ impl Compiled {
 }
 
 /// The program as the function `law(inputs, outputs)` of `module`.
-fn define(module: &mut JITModule, program: &Program) -> cranelift_module::ModuleResult<FuncId> {
+fn define(module: &mut JITModule, program: &Program) -> Result<FuncId, String> {
     let pointer = module.target_config().pointer_type();
     let mut signature = module.make_signature();
     signature.params.push(AbiParam::new(pointer));
     signature.params.push(AbiParam::new(pointer));
-    let id = module.declare_function("law", Linkage::Export, &signature)?;
+    let id = module
+        .declare_function("law", Linkage::Export, &signature)
+        .map_err(|e| e.to_string())?;
     let imports = declare_imports(module, program)?;
     let mut context = module.make_context();
     context.func.signature = signature;
@@ -202,7 +204,9 @@ fn define(module: &mut JITModule, program: &Program) -> cranelift_module::Module
         b.seal_all_blocks();
         b.finalize();
     }
-    module.define_function(id, &mut context)?;
+    module
+        .define_function(id, &mut context)
+        .map_err(|e| e.to_string())?;
     module.clear_context(&mut context);
     Ok(id)
 }
@@ -216,7 +220,7 @@ fn offset(slot: u32) -> i32 {
 fn declare_imports(
     module: &mut JITModule,
     program: &Program,
-) -> cranelift_module::ModuleResult<BTreeMap<&'static str, FuncId>> {
+) -> Result<BTreeMap<&'static str, FuncId>, String> {
     let mut imports = BTreeMap::new();
     for op in &program.ops {
         let (name, params) = match *op {
