@@ -238,10 +238,10 @@ fn declare_imports(
             .params
             .extend(params.iter().map(|&ty| AbiParam::new(ty)));
         signature.returns.push(AbiParam::new(types::F64));
-        imports.insert(
-            name,
-            module.declare_function(name, Linkage::Import, &signature)?,
-        );
+        let import = module
+            .declare_function(name, Linkage::Import, &signature)
+            .map_err(|e| e.to_string())?;
+        imports.insert(name, import);
     }
     Ok(imports)
 }
