@@ -93,6 +93,18 @@ impl Compiled {
     /// The host is not one Cranelift compiles for, or the compilation fails (the
     /// message says why).
     pub fn new(program: &Program) -> Result<Self, String> {
+        Self::specialized(program, &[])
+    }
+
+    /// Compiles `program` with the inputs `fixed` (slot, value) built in as constants:
+    /// the compiled code reads only the other slots, and computes what depends on the
+    /// fixed ones alone as the program would — an integer power of a fixed exponent as
+    /// the runtime's `powi` multiplies, written out.
+    ///
+    /// # Errors
+    ///
+    /// As [`Compiled::new`].
+    pub fn specialized(program: &Program, fixed: &[(u32, f64)]) -> Result<Self, String> {
         let mut flags = settings::builder();
         for (flag, value) in [("opt_level", "speed"), ("is_pic", "false")] {
             flags.set(flag, value).map_err(|e| e.to_string())?;
@@ -106,7 +118,7 @@ impl Compiled {
             builder.symbol(name, address);
         }
         let mut module = JITModule::new(builder);
-        let id = define(&mut module, program)?;
+        let id = define(&mut module, program, fixed)?;
         module.finalize_definitions().map_err(|e| e.to_string())?;
         let address = module.get_finalized_function(id);
         // SAFETY: the function at `address` was compiled with the signature
@@ -115,17 +127,19 @@ impl Compiled {
         let entry = unsafe { std::mem::transmute::<*const u8, Entry>(address) };
         Ok(Compiled {
             entry,
-            inputs: program.inputs,
+            inputs: read_inputs(program, fixed),
             outputs: program.outputs.len(),
             _code: Arc::new(Code(Some(module))),
         })
     }
 
-    /// Runs the program: `outputs` gets its outputs for `inputs`.
+    /// Runs the program: `outputs` gets its outputs for `inputs` (the slots not fixed
+    /// when it was compiled; those past the last one it reads may be left out).
     ///
     /// # Panics
     ///
-    /// If `inputs` is shorter than the program's inputs or `outputs` than its outputs.
+    /// If `inputs` ends before the last slot it reads, or `outputs` is shorter than its
+    /// outputs.
     #[inline]
     pub fn run(&self, inputs: &[f64], outputs: &mut [f64]) {
         assert!(inputs.len() >= self.inputs && outputs.len() >= self.outputs);
@@ -136,8 +150,25 @@ impl Compiled {
     }
 }
 
-/// The program as the function `law(inputs, outputs)` of `module`.
-fn define(module: &mut JITModule, program: &Program) -> Result<FuncId, String> {
+/// How many input slots the code reads: up to the last one not fixed.
+fn read_inputs(program: &Program, fixed: &[(u32, f64)]) -> usize {
+    program
+        .ops
+        .iter()
+        .filter_map(|op| match op {
+            Op::Input(slot) if !fixed.iter().any(|(f, _)| f == slot) => Some(*slot as usize + 1),
+            _ => None,
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+/// The program as the function `law(inputs, outputs)` of `module`, `fixed` inputs built in.
+fn define(
+    module: &mut JITModule,
+    program: &Program,
+    fixed: &[(u32, f64)],
+) -> Result<FuncId, String> {
     let pointer = module.target_config().pointer_type();
     let mut signature = module.make_signature();
     signature.params.push(AbiParam::new(pointer));
@@ -162,13 +193,23 @@ fn define(module: &mut JITModule, program: &Program) -> Result<FuncId, String> {
         let (inputs, outputs) = (b.block_params(block)[0], b.block_params(block)[1]);
         let flags = MemFlags::trusted();
         let mut registers: Vec<Value> = Vec::with_capacity(program.ops.len());
+        // the registers whose value is known when compiling: the fixed inputs
+        let mut known: Vec<Option<f64>> = Vec::with_capacity(program.ops.len());
         for op in &program.ops {
+            let fixed_input = match *op {
+                Op::Input(slot) => fixed.iter().find(|(f, _)| *f == slot).map(|&(_, v)| v),
+                _ => None,
+            };
+            known.push(fixed_input);
             let r = |reg: &u32| registers[*reg as usize];
             let call = |b: &mut FunctionBuilder<'_>, name: &'static str, args: &[Value]| {
                 let inst = b.ins().call(refs[name], args);
                 b.inst_results(inst)[0]
             };
             let value = match *op {
+                Op::Input(_) if fixed_input.is_some() => {
+                    b.ins().f64const(fixed_input.unwrap_or_default())
+                }
                 Op::Input(slot) => b.ins().load(types::F64, flags, inputs, offset(slot)),
                 Op::Const(value) => b.ins().f64const(value),
                 Op::Add(x, y) => b.ins().fadd(r(&x), r(&y)),
@@ -181,14 +222,14 @@ fn define(module: &mut JITModule, program: &Program) -> Result<FuncId, String> {
                 Op::Call(Func::Abs, x) => b.ins().fabs(r(&x)),
                 Op::Call(f, x) => call(&mut b, unary_name(f), &[r(&x)]),
                 Op::Call2(f, x, y) => call(&mut b, binary_name(f), &[r(&x), r(&y)]),
-                Op::Powi(x, n) => {
-                    let n = b.ins().iconst(types::I32, i64::from(n));
-                    call(&mut b, POWI, &[r(&x), n])
-                }
-                Op::PowiBy(x, n) => {
-                    let n = b.ins().fcvt_to_sint_sat(types::I32, r(&n));
-                    call(&mut b, POWI, &[r(&x), n])
-                }
+                Op::Powi(x, n) => powi(&mut b, r(&x), n),
+                Op::PowiBy(x, n) => match known[n as usize] {
+                    Some(n) => powi(&mut b, r(&x), n as i32),
+                    None => {
+                        let n = b.ins().fcvt_to_sint_sat(types::I32, r(&n));
+                        call(&mut b, POWI, &[r(&x), n])
+                    }
+                },
                 Op::Select([x, y, then, otherwise]) => {
                     let less = b.ins().fcmp(FloatCC::LessThan, r(&x), r(&y));
                     b.ins().select(less, r(&then), r(&otherwise))
@@ -209,6 +250,35 @@ fn define(module: &mut JITModule, program: &Program) -> Result<FuncId, String> {
         .map_err(|e| e.to_string())?;
     module.clear_context(&mut context);
     Ok(id)
+}
+
+/// `xⁿ` for a known `n`, written out as `controller_core::math::powi` multiplies:
+/// straight-line for 1 and 3, else repeated squaring from the exponent's low bit.
+fn powi(b: &mut FunctionBuilder<'_>, x: Value, n: i32) -> Value {
+    match n {
+        1 => return x,
+        3 => {
+            let square = b.ins().fmul(x, x);
+            return b.ins().fmul(square, x);
+        }
+        _ => {}
+    }
+    let mut base = if n < 0 {
+        let one = b.ins().f64const(1.0);
+        b.ins().fdiv(one, x)
+    } else {
+        x
+    };
+    let mut exponent = n.unsigned_abs();
+    let mut result = b.ins().f64const(1.0);
+    while exponent > 0 {
+        if exponent & 1 == 1 {
+            result = b.ins().fmul(result, base);
+        }
+        base = b.ins().fmul(base, base);
+        exponent >>= 1;
+    }
+    result
 }
 
 /// The byte offset of the `slot`-th double.

@@ -181,27 +181,20 @@ impl Declared {
     }
 }
 
-/// The inputs a compiled law reads at most: ξ, ξd, the gains, the parameters, the
-/// constants (a declaration with more is interpreted).
-const MAX_INPUTS: usize = 48;
-
-/// A declaration's law compiled by `controller_jit`, with its inputs but ξ filled in.
+/// A declaration's law compiled by `controller_jit` for one target, gains and parameter
+/// values, built in with the constants they give: the code reads ξ alone.
 struct CompiledLaw {
     jit: controller_jit::Compiled,
-    inputs: [f64; MAX_INPUTS],
 }
 
 impl CompiledLaw {
     /// The law of `law` at `target` with `gains`, compiled; `None` where the JIT cannot
-    /// (an unsupported host) or the inputs are more than it holds.
+    /// (an unsupported host).
     fn new(law: &Interpreter, target: &[f64; 3], gains: &Gains) -> Option<Self> {
         use controller_codegen::program::slot;
         let programs = law.programs();
         let first_constant = programs.first_constant();
-        if programs.control.inputs > MAX_INPUTS {
-            return None;
-        }
-        let mut inputs = [0.0; MAX_INPUTS];
+        let mut inputs = vec![0.0; programs.control.inputs];
         inputs[slot::TARGET..slot::TARGET + 3].copy_from_slice(target);
         inputs[slot::K1] = gains.k1;
         inputs[slot::K2] = gains.k2;
@@ -210,17 +203,18 @@ impl CompiledLaw {
         inputs[slot::PARAMS..first_constant].copy_from_slice(law.param_values());
         // as the generated `new`: the constants once, from the target, gains, parameters
         let constants = programs.constants.eval(&inputs);
-        inputs[first_constant..programs.control.inputs].copy_from_slice(&constants[1..]);
-        let jit = controller_jit::Compiled::new(&programs.control).ok()?;
-        Some(CompiledLaw { jit, inputs })
+        inputs[first_constant..].copy_from_slice(&constants[1..]);
+        let fixed: Vec<(u32, f64)> = (slot::TARGET..inputs.len())
+            .map(|slot| (u32::try_from(slot).expect("few inputs"), inputs[slot]))
+            .collect();
+        let jit = controller_jit::Compiled::specialized(&programs.control, &fixed).ok()?;
+        Some(CompiledLaw { jit })
     }
 
     /// The program's outputs at `xi`: ρα, g22, g23, x2, x3, u1, u2, h1 g11, ∂γ/∂β.
     fn run(&self, xi: &[f64; 3]) -> [f64; 9] {
-        let mut inputs = self.inputs;
-        inputs[..3].copy_from_slice(xi);
         let mut outputs = [0.0; 9];
-        self.jit.run(&inputs, &mut outputs);
+        self.jit.run(xi, &mut outputs);
         outputs
     }
 }
