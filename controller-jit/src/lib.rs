@@ -38,7 +38,9 @@ use controller_core::math;
 use controller_symbolic::program::{Op, Program};
 use controller_symbolic::{Func, Func2};
 use cranelift_codegen::ir::condcodes::FloatCC;
-use cranelift_codegen::ir::{types, AbiParam, FuncRef, InstBuilder, MemFlags, UserFuncName, Value};
+use cranelift_codegen::ir::{
+    types, AbiParam, BlockArg, FuncRef, InstBuilder, MemFlags, UserFuncName, Value,
+};
 use cranelift_codegen::settings::{self, Configurable};
 use cranelift_frontend::{FunctionBuilder, FunctionBuilderContext};
 use cranelift_jit::{JITBuilder, JITModule};
@@ -191,55 +193,22 @@ fn define(
         b.append_block_params_for_function_params(block);
         b.switch_to_block(block);
         let (inputs, outputs) = (b.block_params(block)[0], b.block_params(block)[1]);
-        let flags = MemFlags::trusted();
-        let mut registers: Vec<Value> = Vec::with_capacity(program.ops.len());
-        // the registers whose value is known when compiling: the fixed inputs
-        let mut known: Vec<Option<f64>> = Vec::with_capacity(program.ops.len());
-        for op in &program.ops {
-            let fixed_input = match *op {
-                Op::Input(slot) => fixed.iter().find(|(f, _)| *f == slot).map(|&(_, v)| v),
-                _ => None,
-            };
-            known.push(fixed_input);
-            let r = |reg: &u32| registers[*reg as usize];
-            let call = |b: &mut FunctionBuilder<'_>, name: &'static str, args: &[Value]| {
-                let inst = b.ins().call(refs[name], args);
-                b.inst_results(inst)[0]
-            };
-            let value = match *op {
-                Op::Input(_) if fixed_input.is_some() => {
-                    b.ins().f64const(fixed_input.unwrap_or_default())
-                }
-                Op::Input(slot) => b.ins().load(types::F64, flags, inputs, offset(slot)),
-                Op::Const(value) => b.ins().f64const(value),
-                Op::Add(x, y) => b.ins().fadd(r(&x), r(&y)),
-                Op::Sub(x, y) => b.ins().fsub(r(&x), r(&y)),
-                Op::Mul(x, y) => b.ins().fmul(r(&x), r(&y)),
-                Op::Div(x, y) => b.ins().fdiv(r(&x), r(&y)),
-                Op::Neg(x) => b.ins().fneg(r(&x)),
-                // correctly rounded, as the std's and so the generated code's
-                Op::Call(Func::Sqrt, x) => b.ins().sqrt(r(&x)),
-                Op::Call(Func::Abs, x) => b.ins().fabs(r(&x)),
-                Op::Call(f, x) => call(&mut b, unary_name(f), &[r(&x)]),
-                Op::Call2(f, x, y) => call(&mut b, binary_name(f), &[r(&x), r(&y)]),
-                Op::Powi(x, n) => powi(&mut b, r(&x), n),
-                Op::PowiBy(x, n) => match known[n as usize] {
-                    Some(n) => powi(&mut b, r(&x), n as i32),
-                    None => {
-                        let n = b.ins().fcvt_to_sint_sat(types::I32, r(&n));
-                        call(&mut b, POWI, &[r(&x), n])
-                    }
-                },
-                Op::Select([x, y, then, otherwise]) => {
-                    let less = b.ins().fcmp(FloatCC::LessThan, r(&x), r(&y));
-                    b.ins().select(less, r(&then), r(&otherwise))
-                }
-            };
-            registers.push(value);
-        }
+        let mut writer = Writer {
+            b,
+            program,
+            refs,
+            inputs,
+            fixed,
+            values: vec![None; program.ops.len()],
+            known: vec![None; program.ops.len()],
+            owner: branch_owners(program),
+        };
+        writer.region(None);
+        let Writer { mut b, values, .. } = writer;
         for (i, &reg) in program.outputs.iter().enumerate() {
+            let value = values[reg as usize].expect("an output is computed at the top level");
             b.ins()
-                .store(flags, registers[reg as usize], outputs, offset(i as u32));
+                .store(MemFlags::trusted(), value, outputs, offset(i as u32));
         }
         b.ins().return_(&[]);
         b.seal_all_blocks();
@@ -250,6 +219,211 @@ fn define(
         .map_err(|e| e.to_string())?;
     module.clear_context(&mut context);
     Ok(id)
+}
+
+/// The branch of a select that alone uses each instruction, where one does: the
+/// instruction is then computed in that branch only, as the generated code's
+/// `if a < b { … } else { … }` computes only the branch taken.
+fn branch_owners(program: &Program) -> Vec<Option<(usize, bool)>> {
+    let n = program.ops.len();
+    let mut users: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, op) in program.ops.iter().enumerate() {
+        for operand in operands(op) {
+            users[operand as usize].push(i);
+        }
+    }
+    let mut is_output = vec![false; n];
+    for &output in &program.outputs {
+        is_output[output as usize] = true;
+    }
+    let mut owner: Vec<Option<(usize, bool)>> = vec![None; n];
+    for (select, op) in program.ops.iter().enumerate() {
+        let Op::Select([a, b, then, otherwise]) = *op else {
+            continue;
+        };
+        for (branch, root, others) in [
+            (true, then, [a, b, otherwise]),
+            (false, otherwise, [a, b, then]),
+        ] {
+            let root = root as usize;
+            let alone = users[root].iter().all(|&u| u == select)
+                && !others.contains(&(root as u32))
+                && !is_output[root]
+                && owner[root].is_none();
+            if !alone {
+                continue;
+            }
+            let mut cone = std::collections::BTreeSet::from([root]);
+            for i in (0..root).rev() {
+                match owner[i] {
+                    // inside a select of the cone: part of it already
+                    Some((inner, _)) if cone.contains(&inner) => {
+                        cone.insert(i);
+                    }
+                    Some(_) => {}
+                    None if !is_output[i]
+                        && !users[i].is_empty()
+                        && users[i].iter().all(|u| cone.contains(u)) =>
+                    {
+                        cone.insert(i);
+                        owner[i] = Some((select, branch));
+                    }
+                    None => {}
+                }
+            }
+            owner[root] = Some((select, branch));
+        }
+    }
+    owner
+}
+
+/// The registers `op` reads.
+fn operands(op: &Op) -> Vec<u32> {
+    match *op {
+        Op::Input(_) | Op::Const(_) => Vec::new(),
+        Op::Neg(a) | Op::Call(_, a) | Op::Powi(a, _) => vec![a],
+        Op::Add(a, b)
+        | Op::Sub(a, b)
+        | Op::Mul(a, b)
+        | Op::Div(a, b)
+        | Op::Call2(_, a, b)
+        | Op::PowiBy(a, b) => {
+            vec![a, b]
+        }
+        Op::Select(args) => args.to_vec(),
+    }
+}
+
+/// Writes a program's instructions as Cranelift IR, each select's branches in blocks of
+/// their own.
+struct Writer<'a, 'f> {
+    b: FunctionBuilder<'f>,
+    program: &'a Program,
+    refs: BTreeMap<&'static str, FuncRef>,
+    inputs: Value,
+    fixed: &'a [(u32, f64)],
+    /// Each instruction's value, once written.
+    values: Vec<Option<Value>>,
+    /// The values known when compiling: the fixed inputs.
+    known: Vec<Option<f64>>,
+    owner: Vec<Option<(usize, bool)>>,
+}
+
+impl Writer<'_, '_> {
+    /// Writes, in order, the instructions `region` owns (the top level for `None`).
+    fn region(&mut self, region: Option<(usize, bool)>) {
+        for i in 0..self.program.ops.len() {
+            if self.owner[i] == region {
+                self.instruction(i);
+            }
+        }
+    }
+
+    fn value(&self, reg: u32) -> Value {
+        self.values[reg as usize].expect("an operand is written before its use")
+    }
+
+    fn call(&mut self, name: &'static str, args: &[Value]) -> Value {
+        let inst = self.b.ins().call(self.refs[name], args);
+        self.b.inst_results(inst)[0]
+    }
+
+    fn instruction(&mut self, i: usize) {
+        let op = self.program.ops[i];
+        let r = |reg: u32| self.value(reg);
+        let value = match op {
+            Op::Input(slot) => match self.fixed.iter().find(|(f, _)| *f == slot) {
+                Some(&(_, value)) => {
+                    self.known[i] = Some(value);
+                    self.b.ins().f64const(value)
+                }
+                None => {
+                    self.b
+                        .ins()
+                        .load(types::F64, MemFlags::trusted(), self.inputs, offset(slot))
+                }
+            },
+            Op::Const(value) => self.b.ins().f64const(value),
+            Op::Add(x, y) => {
+                let (x, y) = (r(x), r(y));
+                self.b.ins().fadd(x, y)
+            }
+            Op::Sub(x, y) => {
+                let (x, y) = (r(x), r(y));
+                self.b.ins().fsub(x, y)
+            }
+            Op::Mul(x, y) => {
+                let (x, y) = (r(x), r(y));
+                self.b.ins().fmul(x, y)
+            }
+            Op::Div(x, y) => {
+                let (x, y) = (r(x), r(y));
+                self.b.ins().fdiv(x, y)
+            }
+            Op::Neg(x) => {
+                let x = r(x);
+                self.b.ins().fneg(x)
+            }
+            // correctly rounded, as the std's and so the generated code's
+            Op::Call(Func::Sqrt, x) => {
+                let x = r(x);
+                self.b.ins().sqrt(x)
+            }
+            Op::Call(Func::Abs, x) => {
+                let x = r(x);
+                self.b.ins().fabs(x)
+            }
+            Op::Call(f, x) => {
+                let x = r(x);
+                self.call(unary_name(f), &[x])
+            }
+            Op::Call2(f, x, y) => {
+                let (x, y) = (r(x), r(y));
+                self.call(binary_name(f), &[x, y])
+            }
+            Op::Powi(x, n) => {
+                let x = r(x);
+                powi(&mut self.b, x, n)
+            }
+            Op::PowiBy(x, n) => {
+                let x = r(x);
+                match self.known[n as usize] {
+                    Some(n) => powi(&mut self.b, x, n as i32),
+                    None => {
+                        let n = r(n);
+                        let n = self.b.ins().fcvt_to_sint_sat(types::I32, n);
+                        self.call(POWI, &[x, n])
+                    }
+                }
+            }
+            Op::Select([x, y, then, otherwise]) => self.select(i, [x, y, then, otherwise]),
+        };
+        self.values[i] = Some(value);
+    }
+
+    /// `if x < y { then } else { otherwise }`, each branch's own instructions in its block.
+    fn select(&mut self, i: usize, [x, y, then, otherwise]: [u32; 4]) -> Value {
+        let less = {
+            let (x, y) = (self.value(x), self.value(y));
+            self.b.ins().fcmp(FloatCC::LessThan, x, y)
+        };
+        let owned = |branch| self.owner.iter().any(|o| *o == Some((i, branch)));
+        if !owned(true) && !owned(false) {
+            let (then, otherwise) = (self.value(then), self.value(otherwise));
+            return self.b.ins().select(less, then, otherwise);
+        }
+        let [then_block, else_block, merge] = [(); 3].map(|()| self.b.create_block());
+        let result = self.b.append_block_param(merge, types::F64);
+        self.b.ins().brif(less, then_block, &[], else_block, &[]);
+        for (block, branch, root) in [(then_block, true, then), (else_block, false, otherwise)] {
+            self.b.switch_to_block(block);
+            self.region(Some((i, branch)));
+            let value = self.value(root);
+            self.b.ins().jump(merge, &[BlockArg::Value(value)]);
+        }
+        self.b.switch_to_block(merge);
+        result
+    }
 }
 
 /// `xⁿ` for a known `n`, written out as `controller_core::math::powi` multiplies:
@@ -389,4 +563,76 @@ fn functions() -> Vec<(&'static str, *const u8)> {
     functions.push((binary_name(Func2::Powf), powf as *const u8));
     functions.push((POWI, powi as *const u8));
     functions
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use controller_symbolic::program::ProgramBuilder;
+    use controller_symbolic::Arena;
+
+    /// `if x < 1 { sin x · x } else { (x − 1)^5 / 3 }` and m-th powers: the branches
+    /// computed in blocks of their own, both taken, as the program evaluates them.
+    #[test]
+    fn selects_take_either_branch_as_the_program_does() {
+        let mut arena = Arena::new();
+        let x = arena.var("x");
+        let one = arena.constant(1.0);
+        let three = arena.constant(3.0);
+        let sin_x = arena.call(Func::Sin, x);
+        let then = arena.mul(sin_x, x);
+        let shifted = arena.sub(x, one);
+        let fifth = arena.pow(shifted, 5);
+        let otherwise = arena.div(fifth, three);
+        let select = arena.select(x, one, then, otherwise);
+        let mut builder = ProgramBuilder::new(&arena);
+        builder.input(x, 0);
+        let m = builder.push(Op::Input(1));
+        let [value] = builder.emit(&[select])[..] else {
+            unreachable!()
+        };
+        let power = builder.push(Op::PowiBy(value, m));
+        let program = builder.finish(2, &[value, power]);
+        for m in [1.0, 3.0, 4.0, -2.0] {
+            let general = Compiled::new(&program).unwrap();
+            let fixed = Compiled::specialized(&program, &[(1, m)]).unwrap();
+            for x in [-2.0, 0.3, 0.999, 1.0, 1.5, 7.0] {
+                let expected = program.eval(&[x, m]);
+                let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+                general.run(&[x, m], &mut a);
+                fixed.run(&[x], &mut b);
+                assert_eq!(a.to_vec(), expected, "x = {x}, m = {m}");
+                assert_eq!(b.to_vec(), expected, "x = {x}, m = {m} built in");
+            }
+        }
+    }
+
+    #[test]
+    fn a_branch_owns_what_only_it_uses() {
+        let mut arena = Arena::new();
+        let x = arena.var("x");
+        let one = arena.constant(1.0);
+        let sin_x = arena.call(Func::Sin, x);
+        let cos_x = arena.call(Func::Cos, x);
+        let select = arena.select(x, one, sin_x, cos_x);
+        let mut builder = ProgramBuilder::new(&arena);
+        builder.input(x, 0);
+        let outputs = builder.emit(&[select]);
+        let program = builder.finish(1, &outputs);
+        let owners = branch_owners(&program);
+        let owner_of = |f: Func| {
+            let i = program
+                .ops
+                .iter()
+                .position(|op| matches!(op, Op::Call(g, _) if *g == f));
+            owners[i.unwrap()]
+        };
+        let select_at = program
+            .ops
+            .iter()
+            .position(|op| matches!(op, Op::Select(_)))
+            .unwrap();
+        assert_eq!(owner_of(Func::Sin), Some((select_at, true)));
+        assert_eq!(owner_of(Func::Cos), Some((select_at, false)));
+    }
 }

@@ -29,8 +29,9 @@ fn spec(file: &str) -> String {
 }
 
 /// 10⁴ states around `target`, some where the law is undefined (NaN, the target's
-/// (ξ2, ξ3), x2 = 0, ξ1 = 0).
-fn states(target: [f64; 3], seed: u64) -> Vec<[f64; 3]> {
+/// (ξ2, ξ3), x2 = 0, ξ1 = 0), and some on and near α = β for g23 = `g23(ξ1)`, where the
+/// law takes the series of s/γ.
+fn states(target: [f64; 3], seed: u64, g23: fn(f64) -> f64) -> Vec<[f64; 3]> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     (0..10_000)
         .map(|i| {
@@ -40,6 +41,10 @@ fn states(target: [f64; 3], seed: u64) -> Vec<[f64; 3]> {
                 1 => (xi[1], xi[2]) = (target[1], target[2]),
                 2 => xi[1] = target[1],
                 3 => xi[0] = 0.0,
+                4..=9 => {
+                    let off = [0.0, 1e-12, -1e-9, 1e-6, -1e-4, 1e-3][i % 50 - 4];
+                    xi[2] = target[2] + (xi[1] - target[1]) * (g23(xi[0]) + off);
+                }
                 _ => {}
             }
             xi
@@ -85,7 +90,7 @@ fn system_a_compiled_at_run_time_is_the_generated_code() {
     ] {
         let generated = SystemA::new(TARGET, gains).unwrap();
         let compiled = declared(&spec("system_a.polar"), TARGET, gains, &[]);
-        assert!(agree(&generated, &compiled, &states(TARGET, 1)) > 8_000);
+        assert!(agree(&generated, &compiled, &states(TARGET, 1, |xi1| xi1)) > 8_000);
     }
 }
 
@@ -93,7 +98,7 @@ fn system_a_compiled_at_run_time_is_the_generated_code() {
 fn system_b_compiled_at_run_time_is_the_generated_code() {
     let generated = SystemB::new(TARGET, Gains::PAPER).unwrap();
     let compiled = declared(&spec("system_b.polar"), TARGET, Gains::PAPER, &[]);
-    assert!(agree(&generated, &compiled, &states(TARGET, 2)) > 3_000);
+    assert!(agree(&generated, &compiled, &states(TARGET, 2, |xi1| xi1 * xi1)) > 3_000);
 }
 
 #[test]
@@ -115,7 +120,14 @@ fn a_system_with_parameters_compiles_with_them() {
             Gains::PAPER,
             &[("m", m), ("inertia", inertia), ("d", d)],
         );
-        assert!(agree(&generated, &compiled, &states(target, 3)) > 1_000);
+        assert!(
+            agree(
+                &generated,
+                &compiled,
+                &states(target, 3, |l| -(l + 0.5).powi(2)
+                    / (1.0 + (l + 0.5).powi(2)))
+            ) > 1_000
+        );
     }
 }
 
@@ -125,7 +137,7 @@ fn the_interpreted_law_is_still_there_and_agrees() {
     let interpreted = Declared::interpreted(law, TARGET, Gains::PAPER).unwrap();
     assert!(!interpreted.is_compiled());
     let compiled = declared(&spec("system_a.polar"), TARGET, Gains::PAPER, &[]);
-    for xi in states(TARGET, 4).iter().take(2_000) {
+    for xi in states(TARGET, 4, |xi1| xi1).iter().take(2_000) {
         match (interpreted.control(xi), compiled.control(xi)) {
             (Ok(a), Ok(b)) => assert!(relative_eq!(
                 a.u1,
