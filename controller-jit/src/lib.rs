@@ -407,7 +407,7 @@ impl Writer<'_, '_> {
             let (x, y) = (self.value(x), self.value(y));
             self.b.ins().fcmp(FloatCC::LessThan, x, y)
         };
-        let owned = |branch| self.owner.iter().any(|o| *o == Some((i, branch)));
+        let owned = |branch| self.owner.contains(&Some((i, branch)));
         if !owned(true) && !owned(false) {
             let (then, otherwise) = (self.value(then), self.value(otherwise));
             return self.b.ins().select(less, then, otherwise);
