@@ -7,8 +7,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use systems::{SystemA, SystemB};
 
+use crate::controller::Controller;
 use crate::errors;
-use crate::system::Controller;
 
 /// Every condition checked on the declaration's `check` block, one dict each.
 pub(crate) fn check<'py>(

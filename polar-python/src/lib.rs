@@ -9,6 +9,7 @@
 
 mod arrays;
 mod checks;
+mod controller;
 mod errors;
 mod linear;
 mod run;

@@ -7,8 +7,8 @@ use numpy::{IntoPyArray, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
+use crate::controller::gains;
 use crate::errors;
-use crate::system::gains;
 
 /// H, the eigenvalues as (re, im), ω0, ζ.
 type Parts<'py> = (Bound<'py, PyArray2<f64>>, [(f64, f64); 2], f64, f64);

@@ -14,8 +14,8 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyList;
 
+use crate::controller::Controller;
 use crate::errors;
-use crate::system::Controller;
 
 /// The arguments of `System.simulate`, as given.
 pub(crate) struct Settings<'a> {
@@ -145,9 +145,7 @@ fn run_paper<S: PolarSystem + Sync>(
         gains: system.gains(),
         ..Experiment::paper("simulate", "", kind, simulation.xi0).simulated(simulation)
     };
-    experiment
-        .check_start()
-        .map_err(errors::ControlError::new_err)?;
+    start::check_experiment(&experiment).map_err(errors::ControlError::new_err)?;
     let trajectory = py.detach(|| simulation.run(system));
     Ok((
         summarize(&experiment, system.omega(), &trajectory),

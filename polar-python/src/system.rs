@@ -10,38 +10,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use crate::arrays::{self, vector3};
+use crate::controller::{gains, with_system, Controller};
 use crate::errors;
-
-/// The controller behind a [`System`].
-pub(crate) enum Controller {
-    /// System A (eq. 52), compiled.
-    A(systems::SystemA),
-    /// System B (eq. 53), compiled.
-    B(systems::SystemB),
-    /// A declaration read at run time, interpreted; with its text and parameter values,
-    /// to check it and to rebuild it.
-    Declared {
-        system: Box<Declared>,
-        text: String,
-        params: Vec<(String, f64)>,
-    },
-}
-
-/// `$body` with `$system` bound to the controller's concrete system: one monomorphised
-/// copy per system, no dynamic dispatch in the loops.
-macro_rules! with_system {
-    ($controller:expr, $system:ident => $body:expr) => {
-        match $controller {
-            $crate::system::Controller::A($system) => $body,
-            $crate::system::Controller::B($system) => $body,
-            $crate::system::Controller::Declared { system, .. } => {
-                let $system: &::polar::declared::Declared = system;
-                $body
-            }
-        }
-    };
-}
-pub(crate) use with_system;
 
 /// A controller of a three-state, two-input driftless system by the polar law
 /// (27), (31): System A, System B, or a declaration read with `System.from_spec`.
@@ -69,15 +39,6 @@ pub(crate) enum HybridSwitch {
 
 /// `control_batch`'s answer: U (N, 2) and ok (N,).
 type Batch<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray1<bool>>);
-
-/// The gains, validated: k1, k2, c > 0 and finite, m a positive odd integer.
-pub(crate) fn gains(k1: f64, k2: f64, m: i64, c: f64) -> PyResult<Gains> {
-    let m = u32::try_from(m)
-        .map_err(|_| errors::config(format!("gain `m` must be a positive odd integer, got {m}")))?;
-    let gains = Gains { k1, k2, m, c };
-    gains.validate().map_err(errors::config)?;
-    Ok(gains)
-}
 
 /// The `#[new]` of a paper's system: `$py` a subclass of [`System`] for `$system`.
 macro_rules! paper_system {

@@ -9,7 +9,8 @@ use controller_core::ControlledSystem;
 use pyo3::prelude::*;
 
 use crate::arrays;
-use crate::system::{with_system, System};
+use crate::controller::with_system;
+use crate::system::System;
 
 /// The fastest of `repeats` passes of `system.control` over the rows of `states` held in
 /// a Rust `Vec`, in seconds per state.

@@ -8,8 +8,6 @@ use controller_core::{ConfigError, Gains, Limits, PolarSystem};
 
 use systems::{SystemA, SystemB};
 
-use crate::start;
-
 /// Thresholds whose first crossing by ‖x‖ is reported, keyed in JSON as `1e-2` etc.
 pub const THRESHOLDS: [f64; 3] = [1e-2, 1e-3, 1e-6];
 
@@ -101,32 +99,6 @@ impl Experiment {
     /// The same run simulated otherwise.
     pub fn simulated(self, simulation: Simulation) -> Self {
         Experiment { simulation, ..self }
-    }
-
-    /// Whether the run can start: for System B, sgn ξ1(0) = sgn ξd1 (eq. 70); then the
-    /// controller defined at ξ(0) (see [`start::check`]).
-    ///
-    /// # Errors
-    ///
-    /// What is wrong at ξ(0) and what would do, or a gain or target out of range.
-    pub fn check_start(&self) -> Result<(), String> {
-        let (xi0, target) = (self.simulation.xi0, self.target);
-        let config = |e: ConfigError| e.to_string();
-        match self.system {
-            SystemKind::A => start::check(
-                &SystemA::new(target, self.gains).map_err(config)?,
-                &self.simulation,
-            ),
-            SystemKind::B if xi0[0].signum() != target[0].signum() => Err(format!(
-                "System B needs sgn ξ1(0) = sgn ξd1 (eq. 70): A5 fails across ξ1 = 0; \
-                 got ξ1(0) = {}, ξd1 = {}",
-                xi0[0], target[0]
-            )),
-            SystemKind::B => start::check(
-                &SystemB::new(target, self.gains).map_err(config)?,
-                &self.simulation,
-            ),
-        }
     }
 
     /// Simulates the run.

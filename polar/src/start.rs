@@ -2,9 +2,11 @@
 //! and which initial states would do.
 
 use controller_core::hybrid::Mode;
-use controller_core::{ControlError, PolarSystem};
+use controller_core::{ConfigError, ControlError, PolarSystem};
 
-use crate::experiments::Simulation;
+use systems::{SystemA, SystemB};
+
+use crate::experiments::{Experiment, Simulation, SystemKind};
 
 /// Whether `system`'s controller is defined at the start of `simulation`: at ξ(0), or the
 /// hybrid law starts in its local mode (near ρα = 0, where the polar law is not needed).
@@ -37,5 +39,30 @@ fn control_at<S: PolarSystem>(system: &S, xi0: [f64; 3]) -> Result<(), String> {
         Err(error) => Err(format!(
             "the controller is not defined at ξ(0) = {xi0:?}: {error}; {suggestion}"
         )),
+    }
+}
+
+/// Whether `experiment` can start: for System B, sgn ξ1(0) = sgn ξd1 (eq. 70); then the
+/// controller defined at ξ(0) (see [`check`]).
+///
+/// # Errors
+///
+/// What is wrong at ξ(0) and what would do, or a gain or target out of range.
+pub fn check_experiment(experiment: &Experiment) -> Result<(), String> {
+    let (xi0, target, gains) = (
+        experiment.simulation.xi0,
+        experiment.target,
+        experiment.gains,
+    );
+    let config = |e: ConfigError| e.to_string();
+    let simulation = &experiment.simulation;
+    match experiment.system {
+        SystemKind::A => check(&SystemA::new(target, gains).map_err(config)?, simulation),
+        SystemKind::B if xi0[0].signum() != target[0].signum() => Err(format!(
+            "System B needs sgn ξ1(0) = sgn ξd1 (eq. 70): A5 fails across ξ1 = 0; \
+             got ξ1(0) = {}, ξd1 = {}",
+            xi0[0], target[0]
+        )),
+        SystemKind::B => check(&SystemB::new(target, gains).map_err(config)?, simulation),
     }
 }

@@ -152,7 +152,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 gains,
                 ..Experiment::paper("simulate", "", kind, simulation.xi0).simulated(simulation)
             };
-            experiment.check_start()?;
+            start::check_experiment(&experiment)?;
             let trajectory = experiment.run().map_err(|e| e.to_string())?;
             let summary = summarize(&experiment, omega(kind), &trajectory);
             let title = format!("System {kind:?} from {:?}", experiment.simulation.xi0);

@@ -1,0 +1,48 @@
+//! The controller behind a Python `System`: System A, System B or a declaration read at
+//! run time, and the dispatch that runs the same code on each.
+
+use controller_core::Gains;
+use polar::declared::Declared;
+use pyo3::PyResult;
+
+use crate::errors;
+
+/// The controller behind a [`System`].
+pub(crate) enum Controller {
+    /// System A (eq. 52), compiled.
+    A(systems::SystemA),
+    /// System B (eq. 53), compiled.
+    B(systems::SystemB),
+    /// A declaration read at run time, interpreted; with its text and parameter values,
+    /// to check it and to rebuild it.
+    Declared {
+        system: Box<Declared>,
+        text: String,
+        params: Vec<(String, f64)>,
+    },
+}
+
+/// `$body` with `$system` bound to the controller's concrete system: one monomorphised
+/// copy per system, no dynamic dispatch in the loops.
+macro_rules! with_system {
+    ($controller:expr, $system:ident => $body:expr) => {
+        match $controller {
+            $crate::controller::Controller::A($system) => $body,
+            $crate::controller::Controller::B($system) => $body,
+            $crate::controller::Controller::Declared { system, .. } => {
+                let $system: &::polar::declared::Declared = system;
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_system;
+
+/// The gains, validated: k1, k2, c > 0 and finite, m a positive odd integer.
+pub(crate) fn gains(k1: f64, k2: f64, m: i64, c: f64) -> PyResult<Gains> {
+    let m = u32::try_from(m)
+        .map_err(|_| errors::config(format!("gain `m` must be a positive odd integer, got {m}")))?;
+    let gains = Gains { k1, k2, m, c };
+    gains.validate().map_err(errors::config)?;
+    Ok(gains)
+}
