@@ -5,7 +5,6 @@
 //! [`POWI`] and [`SIGNUM`] name them (see [`helpers`]).
 
 use crate::count::OpCount;
-use crate::form::Precedence;
 use crate::node::{ExprId, Node};
 use crate::render::{BinaryOp, Target};
 use crate::stages::{Language, Names, Stage, Stages};
@@ -260,18 +259,6 @@ impl Target for &mut Text {
 
     fn power(&mut self, base: String, n: u32) -> String {
         format!("{}({base}, {n})", math_name("powi", self.scalar))
-    }
-
-    fn reciprocal_trig(&self) -> bool {
-        true
-    }
-
-    fn power_base_context(&self) -> Precedence {
-        Precedence::Sum
-    }
-
-    fn repeats_small_powers(&self) -> bool {
-        true
     }
 
     fn parenthesize(&mut self, inner: String) -> String {

@@ -183,18 +183,6 @@ impl Target for Counter {
         }
     }
 
-    fn reciprocal_trig(&self) -> bool {
-        true
-    }
-
-    fn power_base_context(&self) -> Precedence {
-        Precedence::Sum
-    }
-
-    fn repeats_small_powers(&self) -> bool {
-        true
-    }
-
     fn parenthesize(&mut self, inner: OpCount) -> OpCount {
         inner
     }

@@ -4,7 +4,6 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{quote, ToTokens};
 
 use crate::count::OpCount;
-use crate::form::Precedence;
 use crate::node::{ExprId, Node, Symbol};
 use crate::render::{BinaryOp, Target};
 use crate::stages::{Language, Names, Stage, Stages};
@@ -249,18 +248,6 @@ impl Target for &mut Tokens<'_> {
         let path = &self.math.0;
         let n = Literal::i32_unsuffixed(n as i32);
         quote!(#path::powi(#base, #n))
-    }
-
-    fn reciprocal_trig(&self) -> bool {
-        true
-    }
-
-    fn power_base_context(&self) -> Precedence {
-        Precedence::Sum
-    }
-
-    fn repeats_small_powers(&self) -> bool {
-        true
     }
 
     fn parenthesize(&mut self, inner: TokenStream) -> TokenStream {

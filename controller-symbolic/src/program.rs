@@ -2,7 +2,6 @@
 //! in their order, as a flat list of instructions each computing one register — for a
 //! back end that compiles at run time (a JIT) or evaluates it directly.
 
-use crate::form::Precedence;
 use crate::node::{ExprId, Node};
 use crate::render::{BinaryOp, Target};
 use crate::stages::{Language, Names, Stages};
@@ -260,18 +259,6 @@ impl Target for &mut Ops {
 
     fn power(&mut self, base: Reg, n: u32) -> Reg {
         self.push(Op::Powi(base, i32::try_from(n).unwrap_or(i32::MAX)))
-    }
-
-    fn reciprocal_trig(&self) -> bool {
-        true
-    }
-
-    fn power_base_context(&self) -> Precedence {
-        Precedence::Sum
-    }
-
-    fn repeats_small_powers(&self) -> bool {
-        true
     }
 
     fn parenthesize(&mut self, inner: Reg) -> Reg {

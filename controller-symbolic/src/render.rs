@@ -26,12 +26,19 @@ pub(crate) trait Target {
     fn call(&mut self, name: &'static str, args: Vec<Self::Out>) -> Self::Out;
     /// `baseⁿ` for `n > 3`, or for every `n ≥ 2` where the target has a power notation.
     fn power(&mut self, base: Self::Out, n: u32) -> Self::Out;
-    /// Whether `cot`, `sec` and `csc` are written as reciprocals of `tan`, `cos`, `sin`.
-    fn reciprocal_trig(&self) -> bool;
-    /// How tightly the base of [`Target::power`] must bind.
-    fn power_base_context(&self) -> Precedence;
-    /// Whether `b²` and `b³` are written as repeated products.
-    fn repeats_small_powers(&self) -> bool;
+    /// Whether `cot`, `sec` and `csc` are written as reciprocals of `tan`, `cos`, `sin`
+    /// (as code computes them; the text printer writes them by name).
+    fn reciprocal_trig(&self) -> bool {
+        true
+    }
+    /// How tightly the base of [`Target::power`] must bind (a call's argument, for code).
+    fn power_base_context(&self) -> Precedence {
+        Precedence::Sum
+    }
+    /// Whether `b²` and `b³` are written as repeated products (as code computes them).
+    fn repeats_small_powers(&self) -> bool {
+        true
+    }
     fn parenthesize(&mut self, inner: Self::Out) -> Self::Out;
     /// `if lhs < rhs { then } else { otherwise }`.
     fn select(&mut self, operands: [Self::Out; 4]) -> Self::Out;
