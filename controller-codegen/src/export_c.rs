@@ -256,22 +256,11 @@ fn source(law: &Derivation, name: &str, names: &Names) -> String {
 
 /// The helpers of `scalar` that `code` calls: C warns of an unused `static` function.
 fn helpers_used(scalar: Scalar, code: &str) -> String {
-    let all = helpers(scalar);
-    let suffix = suffix(scalar);
-    let mut kept = String::new();
-    for helper in all.split("\n\n") {
-        let name = helper
-            .lines()
-            .find_map(|line| line.strip_prefix("static "))
-            .and_then(|line| line.split_whitespace().nth(1))
-            .and_then(|call| call.split('(').next())
-            .unwrap_or_default();
-        if name.ends_with(suffix) && code.contains(&format!("{name}(")) {
-            kept.push_str(helper.trim_end());
-            kept.push_str("\n\n");
-        }
-    }
-    kept
+    helpers(scalar)
+        .into_iter()
+        .filter(|helper| code.contains(&format!("{}(", helper.name)))
+        .map(|helper| helper.definition + "\n")
+        .collect()
 }
 
 /// Ω by its ends' directions, and the feasibility checks of `controller_core::feasibility`

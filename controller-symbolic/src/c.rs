@@ -106,16 +106,30 @@ pub fn c_type(scalar: Scalar) -> &'static str {
     }
 }
 
+/// A helper the emitted code may call: its name and its definition as a `static` C
+/// function.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Helper {
+    /// The function's name ([`POWI`] or [`SIGNUM`], suffixed `_f32` for `float`).
+    pub name: String,
+    /// The definition.
+    pub definition: String,
+}
+
 /// The helpers the emitted code calls, as `static` C functions for `scalar`: `xⁿ` by
 /// repeated squaring and the sign, each as `controller_core::math` computes it (so the
 /// C rounds as the Rust does).
-pub fn helpers(scalar: Scalar) -> String {
+pub fn helpers(scalar: Scalar) -> [Helper; 2] {
     let ty = c_type(scalar);
     let suffix = suffix(scalar);
     let one = literal(1.0, scalar);
-    format!(
-        "/* x^n by repeated squaring, as the Rust runtime computes it */
-static {ty} {POWI}{suffix}({ty} x, int n)
+    let powi = format!("{POWI}{suffix}");
+    let signum = format!("{SIGNUM}{suffix}");
+    [
+        Helper {
+            definition: format!(
+                "/* x^n by repeated squaring, as the Rust runtime computes it */
+static {ty} {powi}({ty} x, int n)
 {{
     {ty} base, result = {one};
     unsigned int exponent;
@@ -136,9 +150,14 @@ static {ty} {POWI}{suffix}({ty} x, int n)
     }}
     return result;
 }}
-
-/* 1 for x >= +0, -1 for x <= -0, NaN for NaN */
-static {ty} {SIGNUM}{suffix}({ty} x)
+"
+            ),
+            name: powi,
+        },
+        Helper {
+            definition: format!(
+                "/* 1 for x >= +0, -1 for x <= -0, NaN for NaN */
+static {ty} {signum}({ty} x)
 {{
     if (x != x) {{
         return x;
@@ -146,7 +165,10 @@ static {ty} {SIGNUM}{suffix}({ty} x)
     return signbit(x) ? -{one} : {one};
 }}
 "
-    )
+            ),
+            name: signum,
+        },
+    ]
 }
 
 fn suffix(scalar: Scalar) -> &'static str {
