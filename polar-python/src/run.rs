@@ -79,17 +79,10 @@ impl Settings<'_> {
             .map(Hold::new)
             .transpose()
             .map_err(errors::config)?;
-        let noise = match self.noise {
-            Some(sigma) if !(sigma.is_finite() && sigma >= 0.0) => {
-                return Err(errors::config(format!(
-                    "noise must be a finite standard deviation, at least 0, got {sigma}"
-                )))
-            }
-            sigma => sigma.map(|sigma| MeasurementNoise {
-                sigma,
-                seed: self.seed,
-            }),
-        };
+        let noise = self.noise.map(|sigma| MeasurementNoise {
+            sigma,
+            seed: self.seed,
+        });
         let simulation = Simulation {
             xi0: self.xi0,
             horizon: self.horizon,

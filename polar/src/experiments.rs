@@ -159,8 +159,8 @@ impl Simulation {
 
     /// Whether the settings make a run: a positive horizon and recording interval, a
     /// positive RK4 step at most [`Self::MAX_STEPS`] of which span the horizon, positive
-    /// tolerances. (The hybrid switch, the limits, the hold and the noise validate when
-    /// they are made.)
+    /// tolerances, a finite noise level of at least 0. (The hybrid switch, the limits and
+    /// the hold validate when they are made.)
     ///
     /// # Errors
     ///
@@ -186,6 +186,12 @@ impl Simulation {
             )),
             Integrator::DormandPrince { rtol, atol } if !(positive(rtol) && positive(atol)) => Err(
                 format!("rtol and atol must be positive, got {rtol} and {atol}"),
+            ),
+            _ => Ok(()),
+        }?;
+        match self.noise {
+            Some(MeasurementNoise { sigma, .. }) if !(sigma.is_finite() && sigma >= 0.0) => Err(
+                format!("noise must be a finite standard deviation, at least 0, got {sigma}"),
             ),
             _ => Ok(()),
         }

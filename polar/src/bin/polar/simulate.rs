@@ -215,23 +215,13 @@ fn simulation(args: &Args) -> Result<Simulation, String> {
         coordinates: args.coordinates.into(),
         integrator,
         every: args.every,
-        noise: noise(args)?,
+        noise: args.noise.map(|sigma| MeasurementNoise {
+            sigma,
+            seed: args.seed,
+        }),
     };
     simulation.validate().map_err(|e| format!("--{e}"))?;
     Ok(simulation)
-}
-
-/// The measurement noise the flags ask for.
-fn noise(args: &Args) -> Result<Option<MeasurementNoise>, String> {
-    match args.noise {
-        Some(sigma) if !(sigma.is_finite() && sigma >= 0.0) => Err(format!(
-            "--noise must be a finite standard deviation, at least 0, got {sigma}"
-        )),
-        sigma => Ok(sigma.map(|sigma| MeasurementNoise {
-            sigma,
-            seed: args.seed,
-        })),
-    }
 }
 
 fn gains(args: &Args) -> Gains {
