@@ -7,7 +7,7 @@
 
 use std::fmt::Write;
 
-use controller_symbolic::c::{c_type, helpers, literal, CEmitter, POWI};
+use controller_symbolic::c::{c_type, helpers, literal, CEmitted, CEmitter, POWI};
 use controller_symbolic::{ExprId, Scalar};
 
 use crate::assumptions::snake_case;
@@ -445,12 +445,7 @@ fn init_function(law: &Derivation, names: &Names, scalar: Scalar) -> String {
 /// u1 (31), u2 (27) and the checks of the law, as the generated Rust `control` runs them.
 fn control_function(law: &Derivation, names: &Names, scalar: Scalar) -> String {
     let ty = c_type(scalar);
-    let roots = &law.from_state;
-    // ρβ is bound only where the law uses it (C warns of an unused variable)
-    let (_, first_law) = stages(law, scalar, &roots.polar);
-    let needed: Vec<usize> = (0..7).filter(|&i| i != 1 || first_law.1[1]).collect();
-    let polar_roots: Vec<ExprId> = needed.iter().map(|&i| roots.polar[i]).collect();
-    let (polar, (law_code, _)) = stages(law, scalar, &polar_roots);
+    let (polar, law_code, written) = stages(law, scalar);
     let e = |what| names.error(what);
     let mut body = String::new();
     let _ = writeln!(
@@ -464,8 +459,13 @@ fn control_function(law: &Derivation, names: &Names, scalar: Scalar) -> String {
     for binding in &polar.bindings {
         let _ = writeln!(body, "    {binding}");
     }
-    for (&i, value) in needed.iter().zip(&polar.outputs) {
-        let _ = writeln!(body, "    const {ty} {} = {value};", POLAR_NAMES[i]);
+    for (name, value) in POLAR_NAMES.iter().zip(&polar.outputs) {
+        let _ = writeln!(body, "    const {ty} {name} = {value};");
+    }
+    // the checks read every polar value but ρβ, which the law may not (C warns of an
+    // unused variable)
+    if !written[1] {
+        let _ = writeln!(body, "    (void){};", POLAR_NAMES[1]);
     }
     let _ = writeln!(
         body,
@@ -497,17 +497,10 @@ fn control_function(law: &Derivation, names: &Names, scalar: Scalar) -> String {
     )
 }
 
-/// The polar stage computing `polar_roots` and the law after it, in an emitter that
-/// knows the state, the controller's fields and the method's groups; with, for the law,
-/// which of the seven polar names it wrote.
-fn stages(
-    law: &Derivation,
-    scalar: Scalar,
-    polar_roots: &[ExprId],
-) -> (
-    controller_symbolic::c::CEmitted,
-    (controller_symbolic::c::CEmitted, [bool; 7]),
-) {
+/// The polar stage and the law after it, in an emitter that knows the state, the
+/// controller's fields and the method's groups; and which of the seven polar names the
+/// law wrote.
+fn stages(law: &Derivation, scalar: Scalar) -> (CEmitted, CEmitted, [bool; 7]) {
     let parts = &law.parts;
     let roots = &law.from_state;
     let mut emitter = CEmitter::new(&law.system.arena, scalar);
@@ -526,16 +519,14 @@ fn stages(
     }
     emitter.share(&law.constants);
     emitter.share(&roots.groups);
-    let polar = emitter.emit_before(polar_roots, &roots.law);
+    let polar = emitter.emit_before(&roots.polar, &roots.law);
     for (id, name) in roots.polar.iter().zip(POLAR_NAMES) {
-        if polar_roots.contains(id) {
-            emitter.define(*id, name.to_owned());
-        }
+        emitter.define(*id, name.to_owned());
     }
     emitter.define(parts.cos_m, "cos_m".to_owned());
     let law_code = emitter.emit(&roots.law);
     let written = roots.polar.map(|id| emitter.is_used(id));
-    (polar, (law_code, written))
+    (polar, law_code, written)
 }
 
 fn error_message(names: &Names) -> String {
