@@ -3,6 +3,7 @@
 use core::fmt;
 
 use crate::angle::Omega;
+use crate::readable::Readable;
 
 /// Why a controller could not be built.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,34 +68,44 @@ impl fmt::Display for ConfigError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ConfigError::Gain { name, value } => {
-                write!(f, "gain `{name}` must be positive and finite, got {value}")
-            }
-            ConfigError::Exponent { m } => {
                 write!(
                     f,
-                    "gain `m` must be odd (m = 2k + 1) and below 2³¹, got {m}"
+                    "{name} must be positive and finite, got {}",
+                    Readable(*value)
                 )
             }
+            ConfigError::Exponent { m } => {
+                write!(f, "m must be odd (m = 2k + 1) and below 2³¹, got {m}")
+            }
             ConfigError::NonFiniteTarget { index, value } => {
-                write!(f, "target component {} is not finite: {value}", index + 1)
+                write!(
+                    f,
+                    "target component {} is not finite: {}",
+                    index + 1,
+                    Readable(*value)
+                )
             }
             ConfigError::NonFiniteParameter { name, value } => {
-                write!(f, "parameter `{name}` is not finite: {value}")
+                write!(f, "parameter `{name}` is not finite: {}", Readable(*value))
             }
             ConfigError::Hysteresis { eps_in, eps_out } => write!(
                 f,
-                "a hybrid switch needs 0 < ε_in ≤ ε_out, both finite; got ε_in = {eps_in}, \
-                 ε_out = {eps_out}"
+                "a hybrid switch needs 0 < ε_in ≤ ε_out, both finite; got ε_in = {}, \
+                 ε_out = {}",
+                Readable(*eps_in),
+                Readable(*eps_out)
             ),
             ConfigError::Limit { name, value } => {
                 write!(
                     f,
-                    "the limit on |{name}| must be positive and finite, got {value}"
+                    "the limit on |{name}| must be positive and finite, got {}",
+                    Readable(*value)
                 )
             }
             ConfigError::SamplePeriod { period } => write!(
                 f,
-                "the sampling period must be positive and finite, got {period}"
+                "the sampling period must be positive and finite, got {}",
+                Readable(*period)
             ),
             ConfigError::Beta0OutsideOmega { beta0, omega } => write!(
                 f,
@@ -161,8 +172,9 @@ impl fmt::Display for ControlError {
             ControlError::NonFiniteState { index, value } => {
                 write!(
                     f,
-                    "component {} of the measured state is not finite: {value}",
-                    index + 1
+                    "component {} of the measured state is not finite: {}",
+                    index + 1,
+                    Readable(*value)
                 )
             }
             ControlError::RhoAlphaZero => {
@@ -177,16 +189,26 @@ impl fmt::Display for ControlError {
             ),
             ControlError::InputGainVanishes { h1_g11 } => write!(
                 f,
-                "h1·g11 = {h1_g11} here: u1 does not act on β (assumptions A3, A4)"
+                "h1·g11 = {} here: u1 does not act on β (assumptions A3, A4)",
+                Readable(*h1_g11)
             ),
             ControlError::G11Vanishes { g11 } => {
-                write!(f, "g11 = {g11} here: u1 does not act on x1 (assumption A3)")
+                write!(
+                    f,
+                    "g11 = {} here: u1 does not act on x1 (assumption A3)",
+                    Readable(*g11)
+                )
             }
             ControlError::GammaDbetaVanishes => {
                 write!(f, "∂γ/∂β = 0 here (assumption A7)")
             }
             ControlError::NonFiniteControl { u1, u2 } => {
-                write!(f, "the control is not finite here: u1 = {u1}, u2 = {u2}")
+                write!(
+                    f,
+                    "the control is not finite here: u1 = {}, u2 = {}",
+                    Readable(*u1),
+                    Readable(*u2)
+                )
             }
         }
     }

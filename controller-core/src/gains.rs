@@ -69,49 +69,49 @@ mod tests {
                     k1: 0.0,
                     ..Gains::PAPER
                 },
-                "gain `k1` must be positive and finite, got 0",
+                "k1 must be positive and finite, got 0",
             ),
             (
                 Gains {
                     k2: -1.0,
                     ..Gains::PAPER
                 },
-                "gain `k2` must be positive and finite, got -1",
+                "k2 must be positive and finite, got -1",
             ),
             (
                 Gains {
                     c: f64::NAN,
                     ..Gains::PAPER
                 },
-                "gain `c` must be positive and finite, got NaN",
+                "c must be positive and finite, got NaN",
             ),
             (
                 Gains {
                     k1: f64::INFINITY,
                     ..Gains::PAPER
                 },
-                "gain `k1` must be positive and finite, got inf",
+                "k1 must be positive and finite, got inf",
             ),
             (
                 Gains {
                     m: 0,
                     ..Gains::PAPER
                 },
-                "gain `m` must be odd (m = 2k + 1) and below 2³¹, got 0",
+                "m must be odd (m = 2k + 1) and below 2³¹, got 0",
             ),
             (
                 Gains {
                     m: 4,
                     ..Gains::PAPER
                 },
-                "gain `m` must be odd (m = 2k + 1) and below 2³¹, got 4",
+                "m must be odd (m = 2k + 1) and below 2³¹, got 4",
             ),
             (
                 Gains {
                     m: u32::MAX,
                     ..Gains::PAPER
                 },
-                "gain `m` must be odd (m = 2k + 1) and below 2³¹, got 4294967295",
+                "m must be odd (m = 2k + 1) and below 2³¹, got 4294967295",
             ),
         ];
         for (gains, message) in cases {

@@ -52,6 +52,7 @@ mod gains;
 pub mod hybrid;
 pub mod linear;
 pub mod math;
+mod readable;
 #[cfg(feature = "std")]
 pub mod simulate;
 mod system;
@@ -66,5 +67,6 @@ pub use control::{Control, Limits, Polar};
 pub use enclosed::{AngleQuantities, Enclosed, StateQuantities};
 pub use error::{ConfigError, ControlError};
 pub use gains::Gains;
+pub use readable::Readable;
 pub use system::{ControlledSystem, PolarSystem};
 pub use vectors::PolarSystemExt;

@@ -153,50 +153,6 @@ impl Simulation {
         }
     }
 
-    /// The most fixed steps a run may take: 1e9 RK4 steps are already minutes of work and
-    /// gigabytes of samples.
-    pub const MAX_STEPS: f64 = 1e9;
-
-    /// Whether the settings make a run: a positive horizon and recording interval, a
-    /// positive RK4 step at most [`Self::MAX_STEPS`] of which span the horizon, positive
-    /// tolerances, a finite noise level of at least 0. (The hybrid switch, the limits and
-    /// the hold validate when they are made.)
-    ///
-    /// # Errors
-    ///
-    /// The first setting out of range, named as the flag without its dashes: `horizon
-    /// must be positive, got 0`.
-    pub fn validate(&self) -> Result<(), String> {
-        let positive = |value: f64| value.is_finite() && value > 0.0;
-        if !positive(self.horizon) {
-            return Err(format!("horizon must be positive, got {}", self.horizon));
-        }
-        if !positive(self.every) {
-            return Err(format!("every must be positive, got {}", self.every));
-        }
-        match self.integrator {
-            Integrator::Rk4 { dt } if !positive(dt) => {
-                Err(format!("dt must be positive, got {dt}"))
-            }
-            Integrator::Rk4 { dt } if self.horizon / dt > Self::MAX_STEPS => Err(format!(
-                "horizon {} at dt {dt} is {:.3e} steps, more than the bound {:e}",
-                self.horizon,
-                self.horizon / dt,
-                Self::MAX_STEPS
-            )),
-            Integrator::DormandPrince { rtol, atol } if !(positive(rtol) && positive(atol)) => Err(
-                format!("rtol and atol must be positive, got {rtol} and {atol}"),
-            ),
-            _ => Ok(()),
-        }?;
-        match self.noise {
-            Some(MeasurementNoise { sigma, .. }) if !(sigma.is_finite() && sigma >= 0.0) => Err(
-                format!("noise must be a finite standard deviation, at least 0, got {sigma}"),
-            ),
-            _ => Ok(()),
-        }
-    }
-
     /// The closed loop of `system`, simulated, watching the crossings the summary reports.
     pub fn run<S: PolarSystem>(&self, system: &S) -> Trajectory {
         let mut closed_loop = ClosedLoop::new(system)

@@ -27,6 +27,7 @@ pub mod declared;
 pub mod error;
 pub mod experiments;
 mod nesting;
+pub mod settings;
 pub mod start;
 pub mod summary;
 

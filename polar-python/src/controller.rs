@@ -3,9 +3,9 @@
 
 use controller_core::Gains;
 use controller_runtime::declared::Declared;
-use pyo3::PyResult;
+use pyo3::prelude::*;
 
-use crate::errors;
+use crate::{args, errors};
 
 /// The controller behind a [`System`].
 pub(crate) enum Controller {
@@ -38,11 +38,21 @@ macro_rules! with_system {
 }
 pub(crate) use with_system;
 
-/// The gains, validated: k1, k2, c > 0 and finite, m a positive odd integer.
-pub(crate) fn gains(k1: f64, k2: f64, m: i64, c: f64) -> PyResult<Gains> {
-    let m = u32::try_from(m)
-        .map_err(|_| errors::config(format!("gain `m` must be a positive odd integer, got {m}")))?;
-    let gains = Gains { k1, k2, m, c };
+/// The gains, validated: k1, k2, c > 0 and finite, m a positive odd integer; an argument
+/// not given (or None) takes the paper's value.
+pub(crate) fn gains(
+    k1: Option<&Bound<'_, PyAny>>,
+    k2: Option<&Bound<'_, PyAny>>,
+    m: Option<&Bound<'_, PyAny>>,
+    c: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Gains> {
+    let paper = Gains::PAPER;
+    let gains = Gains {
+        k1: args::real_or(k1, "k1", paper.k1)?,
+        k2: args::real_or(k2, "k2", paper.k2)?,
+        m: args::exponent(m, "m", paper.m)?,
+        c: args::real_or(c, "c", paper.c)?,
+    };
     gains.validate().map_err(errors::config)?;
     Ok(gains)
 }

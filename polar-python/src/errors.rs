@@ -37,3 +37,12 @@ pub(crate) fn control(error: controller_core::ControlError) -> PyErr {
 pub(crate) fn config(error: impl ToString) -> PyErr {
     ConfigError::new_err(error.to_string())
 }
+
+/// Why a run cannot start: a gain or target out of range (`ConfigError`), or the
+/// controller undefined at ξ(0) (`ControlError`, the message starting with `xi0`).
+pub(crate) fn start(error: controller_runtime::start::StartError) -> PyErr {
+    match error {
+        controller_runtime::start::StartError::Config(error) => config(error),
+        infeasible => ControlError::new_err(infeasible.to_string()),
+    }
+}

@@ -7,6 +7,7 @@
 //! package (`python/polar_controller`) re-exports these and adds what is plainer written
 //! in Python.
 
+mod args;
 mod arrays;
 mod checks;
 mod controller;

@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::controller::gains;
-use crate::errors;
+use crate::{args, errors};
 
 /// H, the eigenvalues as (re, im), ω0, ζ.
 type Parts<'py> = (Bound<'py, PyArray2<f64>>, [(f64, f64); 2], f64, f64);
@@ -19,11 +19,11 @@ type Parts<'py> = (Bound<'py, PyArray2<f64>>, [(f64, f64); 2], f64, f64);
 #[pyo3(name = "_linearization")]
 pub(crate) fn linearization<'py>(
     py: Python<'py>,
-    k1: f64,
-    k2: f64,
-    c: f64,
+    k1: &Bound<'py, PyAny>,
+    k2: &Bound<'py, PyAny>,
+    c: &Bound<'py, PyAny>,
 ) -> PyResult<Parts<'py>> {
-    let gains = gains(k1, k2, i64::from(Gains::PAPER.m), c)?;
+    let gains = gains(Some(k1), Some(k2), None, Some(c))?;
     let l = Linearization::of(&gains);
     let h = Array2::from_shape_fn((2, 2), |(row, column)| l.h[(row, column)]);
     let eigenvalues = l.eigenvalues.map(|z| (z.re, z.im));
@@ -33,16 +33,18 @@ pub(crate) fn linearization<'py>(
 /// The gains with natural frequency `omega0` and damping `zeta`, keeping `k2` and `m`:
 /// k1 = 2ζω0, c = (k2/ω0)², as a dict (k1, k2, m, c).
 #[pyfunction]
-#[pyo3(signature = (omega0, zeta, k2 = 1.0, m = 3))]
+#[pyo3(signature = (omega0, zeta, k2 = None, m = None))]
 pub(crate) fn tune<'py>(
     py: Python<'py>,
-    omega0: f64,
-    zeta: f64,
-    k2: f64,
-    m: i64,
+    omega0: &Bound<'py, PyAny>,
+    zeta: &Bound<'py, PyAny>,
+    k2: Option<&Bound<'py, PyAny>>,
+    m: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let m = u32::try_from(m)
-        .map_err(|_| errors::config(format!("gain `m` must be a positive odd integer, got {m}")))?;
+    let omega0 = args::real(omega0, "omega0")?;
+    let zeta = args::real(zeta, "zeta")?;
+    let k2 = args::real_or(k2, "k2", Gains::PAPER.k2)?;
+    let m = args::exponent(m, "m", Gains::PAPER.m)?;
     let gains = linear::tune(omega0, zeta, k2, m).map_err(errors::config)?;
     let dict = PyDict::new(py);
     dict.set_item("k1", gains.k1)?;

@@ -1,11 +1,11 @@
 //! `System.simulate`: the closed loop run as `polar simulate` runs it, and its
 //! `Trajectory` of numpy arrays with the same summary as `polar simulate --json`.
 
-use controller_core::hybrid::{Hybrid, Mode};
-use controller_core::simulate::{Coordinates, Hold, MeasurementNoise};
-use controller_core::{ControlledSystem, Limits, PolarSystem};
+use controller_core::hybrid::Mode;
+use controller_core::{ControlledSystem, PolarSystem};
 use controller_runtime::declared::Declared;
-use controller_runtime::experiments::{Experiment, Integrator, Simulation, SystemKind};
+use controller_runtime::experiments::{Experiment, Simulation, SystemKind};
+use controller_runtime::settings::RunSettings;
 use controller_runtime::start;
 use controller_runtime::summary::{summarize, summarize_run, Label, RunSummary};
 use numpy::ndarray::Array2;
@@ -17,101 +17,19 @@ use pyo3::types::PyList;
 use crate::controller::Controller;
 use crate::errors;
 
-/// The arguments of `System.simulate`, as given.
-pub(crate) struct Settings<'a> {
-    pub(crate) xi0: [f64; 3],
-    pub(crate) horizon: f64,
-    pub(crate) dt: f64,
-    pub(crate) every: f64,
-    pub(crate) hybrid: Option<f64>,
-    pub(crate) hysteresis: Option<f64>,
-    pub(crate) coordinates: &'a str,
-    pub(crate) integrator: &'a str,
-    pub(crate) rtol: f64,
-    pub(crate) atol: f64,
-    pub(crate) limits: Option<(f64, f64)>,
-    pub(crate) sample_period: Option<f64>,
-    pub(crate) noise: Option<f64>,
-    pub(crate) seed: u64,
-}
-
-impl Settings<'_> {
-    /// The run the arguments describe, validated as `polar simulate` validates its flags.
-    fn simulation(&self) -> PyResult<Simulation> {
-        let coordinates = match self.coordinates {
-            "original" => Coordinates::Original,
-            "error" => Coordinates::Error,
-            other => {
-                return Err(PyValueError::new_err(format!(
-                    "coordinates must be \"original\" or \"error\", got {other:?}"
-                )))
-            }
-        };
-        let integrator = match self.integrator {
-            "rk4" => Integrator::Rk4 { dt: self.dt },
-            "dopri" | "dopri5" | "dormand-prince" | "dormand_prince" => Integrator::DormandPrince {
-                rtol: self.rtol,
-                atol: self.atol,
-            },
-            other => {
-                return Err(PyValueError::new_err(format!(
-                    "integrator must be \"rk4\" (fixed step dt) or \"dopri\" (adaptive, \
-                     rtol and atol), got {other:?}"
-                )))
-            }
-        };
-        let hybrid = match (self.hybrid, self.hysteresis) {
-            (Some(eps), out) => {
-                Some(Hybrid::with_hysteresis(eps, out.unwrap_or(eps)).map_err(errors::config)?)
-            }
-            (None, Some(_)) => {
-                return Err(PyValueError::new_err("hysteresis needs hybrid=EPS"));
-            }
-            (None, None) => None,
-        };
-        let limits = self
-            .limits
-            .map(|(u1, u2)| Limits::new(u1, u2))
-            .transpose()
-            .map_err(errors::config)?;
-        let hold = self
-            .sample_period
-            .map(Hold::new)
-            .transpose()
-            .map_err(errors::config)?;
-        let noise = self.noise.map(|sigma| MeasurementNoise {
-            sigma,
-            seed: self.seed,
-        });
-        let simulation = Simulation {
-            xi0: self.xi0,
-            horizon: self.horizon,
-            hybrid,
-            limits,
-            hold,
-            coordinates,
-            integrator,
-            every: self.every,
-            noise,
-        };
-        simulation.validate().map_err(errors::config)?;
-        Ok(simulation)
-    }
-}
-
 /// Simulates `controller`'s closed loop as `settings` say, the GIL released while it runs.
 pub(crate) fn simulate(
     py: Python<'_>,
     controller: &Controller,
-    settings: &Settings<'_>,
+    settings: &RunSettings,
 ) -> PyResult<Trajectory> {
-    let simulation = settings.simulation()?;
+    let simulation = settings.simulation().map_err(errors::config)?;
     let (summary, trajectory) = match controller {
         Controller::A(system) => run_paper(py, SystemKind::A, system, simulation)?,
         Controller::B(system) => run_paper(py, SystemKind::B, system, simulation)?,
         Controller::Declared { system, .. } => {
             let system: &Declared = system;
-            start::check(system, &simulation).map_err(errors::ControlError::new_err)?;
+            start::check(system, &simulation).map_err(errors::start)?;
             let trajectory = py.detach(|| simulation.run(system));
             let label = Label {
                 name: "simulate",
@@ -138,7 +56,7 @@ fn run_paper<S: PolarSystem + Sync>(
         gains: system.gains(),
         ..Experiment::paper("simulate", "", kind, simulation.xi0).simulated(simulation)
     };
-    start::check_experiment(&experiment).map_err(errors::ControlError::new_err)?;
+    start::check_experiment(&experiment).map_err(errors::start)?;
     let trajectory = py.detach(|| simulation.run(system));
     Ok((
         summarize(&experiment, system.omega(), &trajectory),

@@ -1,8 +1,10 @@
 //! `System`: a controller of System A, System B or a declaration read at run time, and
 //! the law (27), (31) evaluated for one state or an array of them.
 
+use controller_core::simulate::Coordinates;
 use controller_core::{ControlError, ControlledSystem, Gains, PolarSystem};
 use controller_runtime::declared::{self, Declared};
+use controller_runtime::settings::{Method, RunSettings};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -11,7 +13,7 @@ use pyo3::types::{PyDict, PyTuple};
 
 use crate::arrays::{self, vector3};
 use crate::controller::{gains, with_system, Controller};
-use crate::errors;
+use crate::{args, errors};
 
 /// A controller of a three-state, two-input driftless system by the polar law
 /// (27), (31): System A, System B, or a declaration read with `System.from_spec`.
@@ -28,13 +30,36 @@ pub(crate) struct PySystemA;
 #[pyclass(name = "SystemB", extends = System, frozen, module = "polar_controller")]
 pub(crate) struct PySystemB;
 
-/// `simulate`'s `hybrid`: the dead zone ε of the bare switch, or a hysteresis band.
-#[derive(FromPyObject)]
-pub(crate) enum HybridSwitch {
-    /// Enter and leave the local law at ρα = ε.
-    At(f64),
-    /// Enter below the first, leave above the second.
-    Band(f64, f64),
+/// An angle that is a number, else a `ControlError` naming it.
+fn finite_angle(angle: f64, name: &str) -> PyResult<f64> {
+    if angle.is_finite() {
+        Ok(angle)
+    } else {
+        Err(errors::ControlError::new_err(format!(
+            "{name} must be finite, got {angle}"
+        )))
+    }
+}
+
+/// `simulate`'s `hybrid`: the dead zone ε of the bare switch, or a band (eps_in, eps_out).
+fn hybrid_switch(value: Option<&Bound<'_, PyAny>>) -> PyResult<(Option<f64>, Option<f64>)> {
+    match value {
+        None => Ok((None, None)),
+        Some(value) if value.is_none() => Ok((None, None)),
+        Some(value)
+            if value.hasattr("__len__")? && !value.is_instance_of::<pyo3::types::PyString>() =>
+        {
+            let [eps_in, eps_out] = args::numbers::<2>(value, "hybrid")?;
+            if !(eps_in.is_finite() && eps_in > 0.0 && eps_in <= eps_out && eps_out.is_finite()) {
+                return Err(errors::config(format!(
+                    "hybrid must be a band (eps_in, eps_out) with 0 < eps_in ≤ eps_out, both \
+                     finite; got ({eps_in}, {eps_out})"
+                )));
+            }
+            Ok((Some(eps_in), Some(eps_out)))
+        }
+        Some(value) => Ok((Some(args::real(value, "hybrid")?), None)),
+    }
 }
 
 /// `control_batch`'s answer: U (N, 2) and ok (N,).
@@ -46,13 +71,13 @@ macro_rules! paper_system {
         #[pymethods]
         impl $py {
             #[new]
-            #[pyo3(signature = (target, k1 = 3.0, k2 = 1.0, m = 3, c = 0.5))]
+            #[pyo3(signature = (target, k1 = None, k2 = None, m = None, c = None))]
             fn new(
                 target: &Bound<'_, PyAny>,
-                k1: f64,
-                k2: f64,
-                m: i64,
-                c: f64,
+                k1: Option<&Bound<'_, PyAny>>,
+                k2: Option<&Bound<'_, PyAny>>,
+                m: Option<&Bound<'_, PyAny>>,
+                c: Option<&Bound<'_, PyAny>>,
             ) -> PyResult<PyClassInitializer<Self>> {
                 let target = vector3(target, "target")?;
                 let system =
@@ -125,23 +150,36 @@ impl System {
     /// (as in polar/specs/*.polar), its law derived now and interpreted; `params` the
     /// values of the parameters it declares, by name.
     #[staticmethod]
-    #[pyo3(signature = (text, target, k1 = 3.0, k2 = 1.0, m = 3, c = 0.5, params = None))]
+    #[pyo3(signature = (text, target, k1 = None, k2 = None, m = None, c = None, params = None))]
     fn from_spec(
-        text: &str,
+        text: &Bound<'_, PyAny>,
         target: &Bound<'_, PyAny>,
-        k1: f64,
-        k2: f64,
-        m: i64,
-        c: f64,
-        params: Option<&Bound<'_, PyDict>>,
+        k1: Option<&Bound<'_, PyAny>>,
+        k2: Option<&Bound<'_, PyAny>>,
+        m: Option<&Bound<'_, PyAny>>,
+        c: Option<&Bound<'_, PyAny>>,
+        params: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<System> {
+        let text = args::text(text, "text")?;
         let target = vector3(target, "target")?;
         let gains = gains(k1, k2, m, c)?;
         let params = match params {
-            Some(dict) => param_values(dict)?,
-            None => Vec::new(),
+            Some(params) if !params.is_none() => {
+                let dict = params.cast::<PyDict>().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "params must be a dict of numbers by name, got {}",
+                        params
+                            .get_type()
+                            .name()
+                            .map_or_else(|_| "an object".to_owned(), |n| n.to_string())
+                    ))
+                })?;
+                param_values(dict)?
+            }
+            _ => Vec::new(),
         };
-        let system = declare(text, target, gains, &params)?;
+        let system = declare(&text, target, gains, &params)?;
+        let text = text.as_str();
         Ok(System {
             controller: Controller::Declared {
                 system: Box::new(system),
@@ -193,9 +231,22 @@ impl System {
     }
 
     /// The polar coordinates at `xi`: ρα, α (eq. 7), ρβ, β (eq. 10), as a dict.
+    ///
+    /// Raises `ControlError` where they are undefined: a non-finite state, ρα = 0 (α has
+    /// no value) or ρβ = 0 (β has none).
     fn polar<'py>(&self, py: Python<'py>, xi: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
         let xi = vector3(xi, "xi")?;
+        controller_core::feasibility::state(&xi).map_err(errors::control)?;
         let polar = with_system!(&self.controller, system => system.polar(&xi));
+        if polar.rho_alpha == 0.0 {
+            return Err(errors::control(ControlError::RhoAlphaZero));
+        }
+        if polar.rho_beta == 0.0 || !polar.rho_beta.is_finite() || !polar.beta.is_finite() {
+            return Err(errors::ControlError::new_err(format!(
+                "xi: ρβ = ‖g*2‖ = {}: β = arg g*2 is undefined here",
+                controller_core::Readable(polar.rho_beta)
+            )));
+        }
         let dict = PyDict::new(py);
         dict.set_item("rho_alpha", polar.rho_alpha)?;
         dict.set_item("alpha", polar.alpha)?;
@@ -205,8 +256,20 @@ impl System {
     }
 
     /// γ(α, β) (the declared function, eq. 11).
-    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
-        with_system!(&self.controller, system => system.gamma(alpha, beta))
+    ///
+    /// Raises `ControlError` where it is undefined (a non-finite angle, or γ not finite
+    /// there, as tan at ±π/2).
+    fn gamma(&self, alpha: &Bound<'_, PyAny>, beta: &Bound<'_, PyAny>) -> PyResult<f64> {
+        let alpha = finite_angle(args::real(alpha, "alpha")?, "alpha")?;
+        let beta = finite_angle(args::real(beta, "beta")?, "beta")?;
+        let gamma = with_system!(&self.controller, system => system.gamma(alpha, beta));
+        if gamma.is_finite() {
+            Ok(gamma)
+        } else {
+            Err(errors::ControlError::new_err(format!(
+                "alpha, beta: γ({alpha}, {beta}) = {gamma} is not finite: γ is undefined there"
+            )))
+        }
     }
 
     /// The system's name: `SystemA`, `SystemB`, or the declared struct's.
@@ -259,71 +322,104 @@ impl System {
     }
 
     /// Simulates the closed loop from `xi0` for `horizon` seconds, as `polar simulate`
-    /// does, the GIL released while it runs: a `Trajectory` with a sample every `every`
-    /// seconds.
+    /// does and with its defaults, the GIL released while it runs: a `Trajectory` with a
+    /// sample every `every` seconds.
     ///
     /// `hybrid`: ε (or a band `(eps_in, eps_out)`) of the hybrid law (49), or None for
-    /// the original law; `coordinates`: `"original"` integrates ξ (the paper's runs),
-    /// `"error"` the error x, kept to full relative precision; `integrator`: `"rk4"` at
-    /// step `dt` or `"dopri"` (Dormand–Prince 5(4) at `rtol`, `atol`). Keywords only:
-    /// `limits=(L1, L2)` scales the control into |u1| ≤ L1, |u2| ≤ L2; `sample_period=T`
-    /// holds it through a zero-order hold; `noise=SIGMA`, `seed=N` adds seeded white
-    /// noise to the state the controller measures.
+    /// the original law; `coordinates`: `"error"` integrates the error x, kept to full
+    /// relative precision, `"original"` integrates ξ (the paper's runs); `integrator`:
+    /// `"rk4"` at step `dt` or `"dopri"` (Dormand–Prince 5(4) at `rtol`, `atol`).
+    /// Keywords only: `limits=(L1, L2)` scales the control into |u1| ≤ L1, |u2| ≤ L2;
+    /// `sample_period=T` holds it through a zero-order hold; `noise=SIGMA`, `seed=N` adds
+    /// seeded white noise to the state the controller measures; `max_steps`,
+    /// `max_samples` bound the work (3e7 steps, 2e6 samples).
     ///
-    /// Raises `ControlError` if the controller is not defined at `xi0`, `ConfigError` or
-    /// `ValueError` for settings out of range. A run that stops early (the law undefined
-    /// on the way) returns what it recorded, with the reason in `stopped`.
+    /// Raises `ControlError` if the controller is not defined at `xi0`; `ConfigError` (a
+    /// `ValueError`) or `TypeError` for a setting out of range, the message starting with
+    /// its name. A run that stops early (the law undefined on the way) returns what it
+    /// recorded, with the reason in `stopped`.
     #[pyo3(signature = (
-        xi0, horizon = 15.0, dt = 1e-3, every = 0.01, hybrid = None,
-        coordinates = "original", integrator = "rk4", *, rtol = 1e-10, atol = 1e-14,
-        hysteresis = None, limits = None, sample_period = None, noise = None, seed = 0,
+        xi0, horizon = None, dt = None, every = None, hybrid = None, coordinates = None,
+        integrator = None, *, rtol = None, atol = None, hysteresis = None, limits = None,
+        sample_period = None, noise = None, seed = None, max_steps = None, max_samples = None,
     ))]
     #[allow(clippy::too_many_arguments)]
     fn simulate(
         &self,
         py: Python<'_>,
         xi0: &Bound<'_, PyAny>,
-        horizon: f64,
-        dt: f64,
-        every: f64,
-        hybrid: Option<HybridSwitch>,
-        coordinates: &str,
-        integrator: &str,
-        rtol: f64,
-        atol: f64,
-        hysteresis: Option<f64>,
-        limits: Option<(f64, f64)>,
-        sample_period: Option<f64>,
-        noise: Option<f64>,
-        seed: u64,
+        horizon: Option<&Bound<'_, PyAny>>,
+        dt: Option<&Bound<'_, PyAny>>,
+        every: Option<&Bound<'_, PyAny>>,
+        hybrid: Option<&Bound<'_, PyAny>>,
+        coordinates: Option<&Bound<'_, PyAny>>,
+        integrator: Option<&Bound<'_, PyAny>>,
+        rtol: Option<&Bound<'_, PyAny>>,
+        atol: Option<&Bound<'_, PyAny>>,
+        hysteresis: Option<&Bound<'_, PyAny>>,
+        limits: Option<&Bound<'_, PyAny>>,
+        sample_period: Option<&Bound<'_, PyAny>>,
+        noise: Option<&Bound<'_, PyAny>>,
+        seed: Option<&Bound<'_, PyAny>>,
+        max_steps: Option<&Bound<'_, PyAny>>,
+        max_samples: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<crate::run::Trajectory> {
-        let (hybrid, hysteresis) = match hybrid {
-            Some(HybridSwitch::At(eps)) => (Some(eps), hysteresis),
-            Some(HybridSwitch::Band(eps_in, eps_out)) if hysteresis.is_none() => {
-                (Some(eps_in), Some(eps_out))
-            }
-            Some(HybridSwitch::Band(..)) => {
+        let default = RunSettings::DEFAULT;
+        let (hybrid, band_out) = hybrid_switch(hybrid)?;
+        let hysteresis = match (band_out, args::optional_real(hysteresis, "hysteresis")?) {
+            (Some(_), Some(_)) => {
                 return Err(PyValueError::new_err(
-                    "give the hysteresis band once: hybrid=(eps_in, eps_out) or hysteresis=",
+                    "hysteresis is given twice: as hybrid=(eps_in, eps_out) and as hysteresis=",
                 ))
             }
-            None => (None, hysteresis),
+            (band, single) => band.or(single),
         };
-        let settings = crate::run::Settings {
+        let coordinates = match coordinates.filter(|c| !c.is_none()) {
+            None => default.coordinates,
+            Some(name) => match args::text(name, "coordinates")?.as_str() {
+                "original" => Coordinates::Original,
+                "error" => Coordinates::Error,
+                other => {
+                    return Err(PyValueError::new_err(format!(
+                        "coordinates must be \"original\" or \"error\", got {other:?}"
+                    )))
+                }
+            },
+        };
+        let method = match integrator.filter(|i| !i.is_none()) {
+            None => default.method,
+            Some(name) => match args::text(name, "integrator")?.as_str() {
+                "rk4" => Method::Rk4,
+                "dopri" | "dopri5" | "dormand-prince" | "dormand_prince" => Method::DormandPrince,
+                other => {
+                    return Err(PyValueError::new_err(format!(
+                        "integrator must be \"rk4\" (fixed step dt) or \"dopri\" (adaptive, \
+                         rtol and atol), got {other:?}"
+                    )))
+                }
+            },
+        };
+        let limits = match limits.filter(|l| !l.is_none()) {
+            Some(limits) => Some(args::numbers::<2>(limits, "limits")?),
+            None => None,
+        };
+        let settings = RunSettings {
             xi0: vector3(xi0, "xi0")?,
-            horizon,
-            dt,
-            every,
+            horizon: args::real_or(horizon, "horizon", default.horizon)?,
+            method,
+            dt: args::real_or(dt, "dt", default.dt)?,
+            rtol: args::real_or(rtol, "rtol", default.rtol)?,
+            atol: args::real_or(atol, "atol", default.atol)?,
+            every: args::real_or(every, "every", default.every)?,
             hybrid,
             hysteresis,
-            coordinates,
-            integrator,
-            rtol,
-            atol,
             limits,
-            sample_period,
-            noise,
-            seed,
+            sample_period: args::optional_real(sample_period, "sample_period")?,
+            coordinates,
+            noise: args::optional_real(noise, "noise")?,
+            seed: args::seed(seed, "seed")?,
+            max_steps: args::real_or(max_steps, "max_steps", default.max_steps)?,
+            max_samples: args::real_or(max_samples, "max_samples", default.max_samples)?,
         };
         crate::run::simulate(py, &self.controller, &settings)
     }

@@ -39,7 +39,7 @@ def test_the_reason_is_the_rust_sides(polar_program, tmp_path):
         capture_output=True,
         text=True,
     )
-    assert run.returncode == 3
+    assert run.returncode == 2
     assert str(raised.value) in run.stderr
 
 
@@ -62,11 +62,11 @@ def test_a_malformed_state_is_a_type_or_value_error(system_a, bad, error, messag
 @pytest.mark.parametrize(
     "gains, message",
     [
-        (dict(k1=-1.0), "gain `k1` must be positive"),
-        (dict(k2=0.0), "gain `k2` must be positive"),
-        (dict(c=math.nan), "gain `c` must be positive"),
-        (dict(m=2), "gain `m` must be odd"),
-        (dict(m=-3), "gain `m` must be a positive odd integer"),
+        (dict(k1=-1.0), "k1 must be positive"),
+        (dict(k2=0.0), "k2 must be positive"),
+        (dict(c=math.nan), "c must be positive"),
+        (dict(m=2), "m must be odd"),
+        (dict(m=-3), "m must be a positive odd integer"),
     ],
 )
 def test_bad_gains_are_config_errors(gains, message):

@@ -45,11 +45,10 @@ RUNS = [
 ]
 
 
-def polar_simulate(program, system_flags, xi0, flags, tmp_path, coordinates="original"):
+def polar_simulate(program, system_flags, xi0, flags, tmp_path):
+    """`polar simulate` with these flags and no others: its defaults are Python's."""
     out = tmp_path / "run.json"
     command = [program, "simulate", *system_flags, "--xi0", ",".join(map(str, xi0)), "--json", str(out)]
-    if "--coordinates" not in flags:
-        command += ["--coordinates", coordinates]
     done = subprocess.run(command + flags, capture_output=True, text=True)
     # 0: the run reached its horizon; 1: it stopped early, its samples written all the same
     assert done.returncode in (0, 1), done.stderr
@@ -92,7 +91,7 @@ def test_a_hysteresis_band_is_a_pair_or_two_keywords(system_b):
     keywords = system_b.simulate(XI0_OMEGA, horizon=20.0, hybrid=1e-3, hysteresis=2e-3)
     assert pair.summary == keywords.summary
     assert_array_equal(pair.xi, keywords.xi)
-    with pytest.raises(ValueError, match="once"):
+    with pytest.raises(ValueError, match="twice"):
         system_b.simulate(XI0_OMEGA, hybrid=(1e-3, 2e-3), hysteresis=3e-3)
 
 
@@ -111,12 +110,12 @@ def test_the_hybrid_run_switches_to_its_local_law(system_b):
         (dict(integrator="euler"), ValueError, "integrator must be"),
         (dict(dt=0.0), pc.ConfigError, "dt must be positive"),
         (dict(horizon=-1.0), pc.ConfigError, "horizon must be positive"),
-        (dict(dt=1e-12, horizon=1e9), pc.ConfigError, "more than the bound"),
+        (dict(dt=1e-12, horizon=1e9, every=1e3), pc.ConfigError, "more than the bound 3e7 .raise it with max_steps=."),
         (dict(hybrid=-1.0), pc.ConfigError, "hybrid"),
-        (dict(limits=(1.0, -1.0)), pc.ConfigError, "limit"),
-        (dict(sample_period=0.0), pc.ConfigError, "sampling period must be positive"),
+        (dict(limits=(1.0, -1.0)), pc.ConfigError, "limits must be positive"),
+        (dict(sample_period=0.0), pc.ConfigError, "sample_period must be positive"),
         (dict(noise=-1.0), pc.ConfigError, "noise"),
-        (dict(hysteresis=2e-3), ValueError, "hysteresis needs hybrid"),
+        (dict(hysteresis=2e-3), ValueError, "hysteresis needs the hybrid law"),
     ],
 )
 def test_bad_settings_are_refused_before_the_run(system_a, keywords, error, message):
@@ -125,7 +124,7 @@ def test_bad_settings_are_refused_before_the_run(system_a, keywords, error, mess
 
 
 def test_an_infeasible_start_raises_control_error(system_a, system_b):
-    with pytest.raises(pc.ControlError, match="ρα"):
+    with pytest.raises(pc.ControlError, match="^xi0 .*ρα"):
         system_a.simulate([1.0, 2.0, 4.0])
     with pytest.raises(pc.ControlError, match="eq. 70"):
         system_b.simulate([-1.0, 4.0, 6.0])

@@ -29,7 +29,7 @@ pub mod plot;
 
 // the run-time layer the Python front shares, under the paths the program has used
 pub use controller_runtime::{
-    declared, experiments, start, summary, BuildError, CheckError, ReadError,
+    declared, experiments, settings, start, summary, BuildError, CheckError, ReadError,
 };
 
 /// The tutorial of docs/tutorial.md, whose code this crate's doctests run.

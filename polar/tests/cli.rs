@@ -103,7 +103,12 @@ fn simulate_with_the_hybrid_law_switches() {
 #[test]
 fn an_initial_state_on_the_target_line_is_explained() {
     let output = polar(&["simulate", "--system", "a", "--xi0", "1,2,4"]);
-    assert_eq!(output.status.code(), Some(3));
+    assert_eq!(output.status.code(), Some(2));
+    assert!(
+        stderr(&output).starts_with("error: --xi0 "),
+        "{}",
+        stderr(&output)
+    );
     let text = stderr(&output);
     assert!(text.contains("ρα(0) = 0"), "{text}");
     assert!(
@@ -115,7 +120,7 @@ fn an_initial_state_on_the_target_line_is_explained() {
 #[test]
 fn system_b_across_its_sign_condition_is_explained() {
     let output = polar(&["simulate", "--system", "b", "--xi0", "-1,4,6"]);
-    assert_eq!(output.status.code(), Some(3));
+    assert_eq!(output.status.code(), Some(2));
     assert!(
         stderr(&output).contains("sgn ξ1(0) = sgn ξd1 (eq. 70)"),
         "{}",
@@ -127,7 +132,7 @@ fn system_b_across_its_sign_condition_is_explained() {
 fn alpha_outside_both_intervals_is_explained() {
     // System B: α(0) = −π/4 is in neither (0, π/2) nor (−π, −π/2)
     let output = polar(&["simulate", "--system", "b", "--xi0", "1,3,3"]);
-    assert_eq!(output.status.code(), Some(3));
+    assert_eq!(output.status.code(), Some(2));
     let text = stderr(&output);
     assert!(text.contains("lies in neither Ω"), "{text}");
     assert!(text.contains("α(0) ∈ Ω ∪ Ω′"), "{text}");
@@ -163,9 +168,9 @@ fn bad_flags_are_usage_errors() {
         );
     }
     let output = polar(&["simulate", "--system", "a", "--xi0", "1,4,6", "--m", "2"]);
-    assert_eq!(output.status.code(), Some(3));
+    assert_eq!(output.status.code(), Some(2));
     assert!(
-        stderr(&output).contains("gain `m` must be odd"),
+        stderr(&output).contains("m must be odd"),
         "{}",
         stderr(&output)
     );
@@ -352,7 +357,11 @@ fn check_fails_naming_the_condition_that_fails() {
             .replace("g1: [1, 0, 0]", "g1: [xi2 - 3, 0, 0]");
     std::fs::write(&spec, text).unwrap();
     let output = polar(&["check", "--spec", spec.to_str().unwrap()]);
-    assert!(!output.status.success());
+    assert_eq!(
+        output.status.code(),
+        Some(1),
+        "a failing condition misses the aim"
+    );
     let text = stdout(&output);
     assert!(
         text.contains("FAILED  a3_input_fields_nonvanishing: A3 violated: g11 changes sign"),
@@ -442,14 +451,20 @@ fn a_bad_period_or_limit_is_refused_by_name() {
     for (args, message) in [
         (
             &["--sample-period", "0"][..],
-            "sampling period must be positive",
+            "--sample-period must be positive",
         ),
         (
             &["--sample-period", "inf"],
-            "sampling period must be positive",
+            "--sample-period must be positive",
         ),
-        (&["--limit-u1", "-1", "--limit-u2", "1"], "limit on |u1|"),
-        (&["--limit-u1", "1", "--limit-u2", "0"], "limit on |u2|"),
+        (
+            &["--limit-u1", "-1", "--limit-u2", "1"],
+            "--limit-u1 must be positive",
+        ),
+        (
+            &["--limit-u1", "1", "--limit-u2", "0"],
+            "--limit-u2 must be positive",
+        ),
         (&["--limit-u1", "1"], "--limit-u2"),
     ] {
         let mut all = vec!["simulate", "--system", "b", "--xi0", "1,4,6"];
@@ -560,13 +575,13 @@ fn a_negative_number_is_a_value_answered_by_its_own_check() {
     let output = polar(&["simulate", "--system", "a", "--xi0", "1,4,6", "--k1", "-1"]);
     assert!(!output.status.success());
     assert!(
-        stderr(&output).contains("gain `k1` must be positive and finite, got -1"),
+        stderr(&output).contains("k1 must be positive and finite, got -1"),
         "{}",
         stderr(&output)
     );
     let analyzed = polar(&["analyze", "--c", "-0.5"]);
     assert!(
-        stderr(&analyzed).contains("gain `c` must be positive"),
+        stderr(&analyzed).contains("c must be positive"),
         "{}",
         stderr(&analyzed)
     );
@@ -584,10 +599,15 @@ fn a_run_of_too_many_steps_is_refused_with_the_count() {
         "1e-12",
         "--horizon",
         "1e9",
+        "--every",
+        "1e3",
     ]);
-    assert!(!output.status.success());
+    assert_eq!(output.status.code(), Some(2));
     assert!(
-        stderr(&output).contains("is 1.000e21 steps, more than the bound 1e9"),
+        stderr(&output).contains(
+            "--dt asks for 1.000e21 steps over the horizon, more than the bound 3e7 \
+             (raise it with --max-steps)"
+        ),
         "{}",
         stderr(&output)
     );
@@ -627,9 +647,6 @@ fn unreadable_input_and_unwritable_output_exit_with_3() {
             inside_a_file.to_str().unwrap(),
         ],
         &["reproduce", "--out", file.to_str().unwrap()],
-        &[
-            "simulate", "--system", "a", "--xi0", "1,4,6", "--noise", "-1",
-        ],
     ] {
         let output = polar(args);
         assert_eq!(
@@ -859,9 +876,147 @@ fn check_writes_a_certificate_that_verify_accepts_and_a_forged_one_it_refuses() 
         "--verify",
         forged.to_str().unwrap(),
     ]);
-    assert_eq!(output.status.code(), Some(3));
+    // a proof that does not hold is a failed check (1), not unreadable input (3)
+    assert_eq!(output.status.code(), Some(1));
     assert!(
         stderr(&output).contains("the certificate does not hold"),
+        "{}",
+        stderr(&output)
+    );
+}
+
+#[test]
+fn every_bad_value_is_a_usage_error_naming_its_flag() {
+    let out = scratch("bad-values");
+    let out = out.to_str().unwrap();
+    let simulate = |extra: &[&'static str]| {
+        let mut args = vec!["simulate", "--system", "a", "--xi0", "1,4,6"];
+        args.extend_from_slice(extra);
+        args
+    };
+    let park = |extra: &[&'static str]| {
+        let mut args = vec!["park", "--from", "3,2,0", "--to", "0,0,0"];
+        args.extend_from_slice(extra);
+        args
+    };
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (simulate(&["--every", "1e-9"]), "--every"),
+        (simulate(&["--every", "100"]), "--every"),
+        (simulate(&["--every", "0"]), "--every"),
+        (simulate(&["--dt", "1"]), "--dt"),
+        (simulate(&["--dt", "-0.001"]), "--dt"),
+        (simulate(&["--dt", "1e-9"]), "--max-steps"),
+        (simulate(&["--horizon", "-1"]), "--horizon"),
+        (simulate(&["--horizon", "nan"]), "--horizon"),
+        (simulate(&["--horizon", "1e300"]), "--max-samples"),
+        (
+            simulate(&["--integrator", "dopri", "--rtol", "1e-300"]),
+            "--rtol",
+        ),
+        (
+            simulate(&["--integrator", "dopri", "--atol", "0"]),
+            "--atol",
+        ),
+        (simulate(&["--sample-period", "100"]), "--sample-period"),
+        (simulate(&["--sample-period", "1e-12"]), "--sample-period"),
+        (simulate(&["--noise", "-1"]), "--noise"),
+        (simulate(&["--noise", "inf"]), "--noise"),
+        (simulate(&["--hybrid", "-1"]), "--hybrid"),
+        (
+            simulate(&["--hybrid", "1e-3", "--hysteresis", "1e-4"]),
+            "--hysteresis",
+        ),
+        (simulate(&["--max-steps", "0"]), "--max-steps"),
+        (simulate(&["--k1", "nan"]), "k1"),
+        (simulate(&["--c", "1e400"]), "c must be positive"),
+        (simulate(&["--m", "4"]), "m must be odd"),
+        (simulate(&["--seed", "-1", "--noise", "0.1"]), "--seed"),
+        (simulate(&["--xi0", "1,2"]), "--xi0"),
+        (
+            vec![
+                "simulate", "--system", "b", "--xi0", "1,4,6", "--target", "0,2,4",
+            ],
+            "target",
+        ),
+        (
+            vec!["sweep", "--resolution", "0", "--out", out],
+            "--resolution",
+        ),
+        (
+            vec!["sweep", "--resolution", "100000", "--out", out],
+            "--max-cells",
+        ),
+        (vec!["sweep", "--horizon", "0", "--out", out], "--horizon"),
+        (
+            vec!["sweep", "--horizon", "1e300", "--out", out],
+            "--horizon",
+        ),
+        (vec!["sweep", "--span", "-1", "--out", out], "--span"),
+        (vec!["sweep", "--eps", "0", "--out", out], "--eps"),
+        (
+            vec!["sweep", "--threshold", "nan", "--out", out],
+            "--threshold",
+        ),
+        (vec!["sampled", "--count", "1", "--out", out], "--count"),
+        (
+            vec!["sampled", "--count", "100000000", "--out", out],
+            "--count",
+        ),
+        (park(&["--horizon", "0"]), "--horizon"),
+        (park(&["--horizon", "1e9"]), "--horizon"),
+        (park(&["--sample-period", "0"]), "--sample-period"),
+        (park(&["--sample-period", "1e-12"]), "--horizon"),
+        (
+            park(&["--limit-v", "-1", "--limit-omega", "1"]),
+            "--limit-v",
+        ),
+        (
+            park(&["--limit-v", "1", "--limit-omega", "nan"]),
+            "--limit-omega",
+        ),
+        (
+            vec!["park", "--from", "0,0,0", "--to", "0,0,0", "--out", out],
+            "--from",
+        ),
+        (
+            vec!["park", "--compare", "--horizon", "-5", "--out", out],
+            "--horizon",
+        ),
+        (vec!["analyze", "--k2", "0"], "k2"),
+        (vec!["analyze", "--omega0", "-1", "--zeta", "1"], "omega0"),
+    ];
+    for (args, flag) in &cases {
+        let started = std::time::Instant::now();
+        let output = polar(args);
+        let text = stderr(&output);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {text}");
+        assert!(text.contains(flag), "{args:?} does not name {flag}: {text}");
+        assert!(!text.contains("panicked"), "{args:?}: {text}");
+        assert!(
+            started.elapsed().as_secs() < 20,
+            "{args:?} took {:?}",
+            started.elapsed()
+        );
+    }
+}
+
+#[test]
+fn a_goal_not_reached_by_the_horizon_misses_the_aim() {
+    let out = scratch("park-short");
+    let output = polar(&[
+        "park",
+        "--from",
+        "3,2,0",
+        "--to",
+        "0,0,0",
+        "--horizon",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("not within 1e-3 of the goal by the horizon"),
         "{}",
         stderr(&output)
     );

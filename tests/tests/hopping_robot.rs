@@ -166,8 +166,8 @@ fn on_a_wider_omega_the_law_drives_the_leg_to_the_end_of_the_region() {
         crossing.t, stopped.t, stopped.error
     );
     assert!(matches!(
-        stopped.error,
-        ControlError::InputGainVanishes { .. }
+        stopped.error.control_error(),
+        Some(ControlError::InputGainVanishes { .. })
     ));
     assert!(stopped.t >= crossing.t);
 }

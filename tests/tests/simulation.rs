@@ -198,8 +198,8 @@ fn a_control_error_mid_run_ends_it_with_the_samples_so_far() {
     ] {
         let stopped = run.stopped.expect("the run crosses ξ1 = 2");
         assert_eq!(
-            stopped.error,
-            controller_core::ControlError::GammaDbetaVanishes
+            stopped.error.control_error(),
+            Some(controller_core::ControlError::GammaDbetaVanishes)
         );
         assert!(
             stopped.t > 0.5 && stopped.t < 15.0,

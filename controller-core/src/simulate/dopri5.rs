@@ -4,7 +4,7 @@ use crate::control::Control;
 use crate::error::ControlError;
 use crate::simulate::closed_loop::Held;
 use crate::simulate::drive::{drive, Step};
-use crate::simulate::{ClosedLoop, Output, Trajectory};
+use crate::simulate::{ClosedLoop, Output, StopReason, Trajectory};
 use crate::system::ControlledSystem;
 
 /// Coefficients aᵢⱼ, row i holding the weights of k₁ … kᵢ₋₁ (the nodes cᵢ are not
@@ -74,16 +74,25 @@ pub struct DormandPrince {
     pub initial_step: f64,
     /// The largest step allowed.
     pub max_step: f64,
+    /// The most attempts (accepted and rejected steps) a run may make: past them it
+    /// stops with [`StopReason::StepBudget`] instead of grinding on.
+    pub max_attempts: usize,
 }
 
 impl DormandPrince {
-    /// Tolerances `rtol`, `atol`, starting from a step of 1e-4 s, at most 0.1 s.
+    /// The attempts a run may make unless told otherwise: ten million, a minute or so of
+    /// work for a compiled law.
+    pub const MAX_ATTEMPTS: usize = 10_000_000;
+
+    /// Tolerances `rtol`, `atol`, starting from a step of 1e-4 s, at most 0.1 s, within
+    /// [`Self::MAX_ATTEMPTS`] attempts.
     pub fn new(rtol: f64, atol: f64) -> Self {
         DormandPrince {
             rtol,
             atol,
             initial_step: 1e-4,
             max_step: 0.1,
+            max_attempts: Self::MAX_ATTEMPTS,
         }
     }
 
@@ -105,6 +114,7 @@ impl DormandPrince {
             atol,
             initial_step,
             max_step,
+            ..
         } = *self;
         assert!(
             rtol.is_finite() && atol.is_finite() && rtol >= 0.0 && atol >= 0.0 && rtol + atol > 0.0,
@@ -117,15 +127,17 @@ impl DormandPrince {
         let mut stepper = Stepper {
             method: *self,
             h: self.initial_step,
+            attempts: 0,
         };
         drive(closed_loop, xi0, horizon, output, &mut stepper)
     }
 }
 
-/// The method with its current step proposal.
+/// The method with its current step proposal and the attempts made so far.
 struct Stepper {
     method: DormandPrince,
     h: f64,
+    attempts: usize,
 }
 
 impl Stepper {
@@ -168,10 +180,16 @@ impl Step for Stepper {
         held: Held,
         h_max: f64,
         rejected: &mut usize,
-    ) -> Result<([f64; 3], f64), ControlError> {
+    ) -> Result<([f64; 3], f64), StopReason> {
         let k1 = closed_loop.velocity_under(state, control);
         let smallest = 1e-14 * h_max.max(1.0);
         loop {
+            self.attempts += 1;
+            if self.attempts > self.method.max_attempts {
+                return Err(StopReason::StepBudget {
+                    attempts: self.method.max_attempts,
+                });
+            }
             let h = self.h.min(self.method.max_step).min(h_max);
             match self.attempt(closed_loop, state, k1, held, h) {
                 Ok((next, error)) if error <= 1.0 => {
@@ -198,7 +216,7 @@ impl Step for Stepper {
                 }
                 // a stage crossed into an infeasible state: retry shorter
                 Err(_) if h > smallest => self.h = 0.25 * h,
-                Err(error) => return Err(error),
+                Err(error) => return Err(error.into()),
             }
             *rejected += 1;
         }

@@ -9,7 +9,7 @@ use crate::simulate::dense::{End, Segment};
 use crate::simulate::noise::NoiseSource;
 use crate::simulate::statistics::Watcher;
 use crate::simulate::stops::Stops;
-use crate::simulate::{ClosedLoop, Output, SimulationError, Trajectory};
+use crate::simulate::{ClosedLoop, Output, SimulationError, StopReason, Trajectory};
 use crate::system::ControlledSystem;
 
 /// The width in time to which a hybrid switch is located inside a step, s.
@@ -28,7 +28,7 @@ pub(crate) trait Step {
         held: Held,
         h_max: f64,
         rejected: &mut usize,
-    ) -> Result<([f64; 3], f64), ControlError>;
+    ) -> Result<([f64; 3], f64), StopReason>;
 
     /// Advances `state` by exactly `h`, no longer than a step [`Step::step`] accepted from
     /// it (so without error control): the state there.
@@ -86,7 +86,7 @@ pub(crate) fn drive<S: ControlledSystem>(
         .and_then(|held| Ok((held, closed_loop.control_held(&state, held)?)))
     {
         Ok(start) => start,
-        Err(error) => return finish(run, watcher, closed_loop, (0.0, error)),
+        Err(error) => return finish(run, watcher, closed_loop, (0.0, error.into())),
     };
     watcher.applied(control);
     let mut stops = Stops::new(horizon, output, closed_loop.hold);
@@ -146,7 +146,7 @@ pub(crate) fn drive<S: ControlledSystem>(
         }
         let end = match end_of_step(closed_loop, &next, held, measured) {
             Ok(end) => end,
-            Err(error) => return finish(run, watcher, closed_loop, (t1, error)),
+            Err(error) => return finish(run, watcher, closed_loop, (t1, error.into())),
         };
         watcher.observe(
             closed_loop,
@@ -198,7 +198,7 @@ fn cut_at_switch<S: ControlledSystem>(
     start: &End,
     held: Held,
     (next, h): ([f64; 3], f64),
-) -> Result<([f64; 3], f64, bool), ControlError> {
+) -> Result<([f64; 3], f64, bool), StopReason> {
     let switches =
         |state: &[f64; 3]| closed_loop.next_mode(&add(*state, held.offset), held.mode) != held.mode;
     if closed_loop.hold.is_some() || !switches(&next) {
@@ -222,7 +222,7 @@ fn finish<S: ControlledSystem>(
     mut run: Trajectory,
     watcher: Watcher,
     closed_loop: &ClosedLoop<'_, S>,
-    stopped: impl Into<Option<(f64, ControlError)>>,
+    stopped: impl Into<Option<(f64, StopReason)>>,
 ) -> Trajectory {
     run.stopped = stopped
         .into()

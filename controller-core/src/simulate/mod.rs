@@ -108,8 +108,52 @@ pub enum Output {
 pub struct SimulationError {
     /// When.
     pub t: f64,
-    /// The controller's error at that time.
-    pub error: ControlError,
+    /// What stopped it.
+    pub error: StopReason,
+}
+
+/// What ends a run early: the controller, or the integrator's step budget.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(untagged))]
+pub enum StopReason {
+    /// The controller is not defined at the state reached.
+    Control(ControlError),
+    /// An adaptive integrator made this many attempts, its most
+    /// ([`DormandPrince::max_attempts`]), before the horizon.
+    StepBudget {
+        /// Accepted and rejected attempts.
+        attempts: usize,
+    },
+}
+
+impl StopReason {
+    /// The controller's error, if that is what stopped the run.
+    pub fn control_error(&self) -> Option<ControlError> {
+        match self {
+            StopReason::Control(error) => Some(*error),
+            StopReason::StepBudget { .. } => None,
+        }
+    }
+}
+
+impl From<ControlError> for StopReason {
+    fn from(error: ControlError) -> Self {
+        StopReason::Control(error)
+    }
+}
+
+impl fmt::Display for StopReason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StopReason::Control(error) => error.fmt(f),
+            StopReason::StepBudget { attempts } => write!(
+                f,
+                "the adaptive step control made {attempts} attempts, its most, before the \
+                 horizon: the tolerances are too tight for this run (loosen rtol or atol)"
+            ),
+        }
+    }
 }
 
 impl fmt::Display for SimulationError {

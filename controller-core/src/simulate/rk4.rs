@@ -4,7 +4,7 @@ use crate::control::Control;
 use crate::error::ControlError;
 use crate::simulate::closed_loop::Held;
 use crate::simulate::drive::{axpy, drive, Step};
-use crate::simulate::{ClosedLoop, Output, Trajectory};
+use crate::simulate::{ClosedLoop, Output, StopReason, Trajectory};
 use crate::system::ControlledSystem;
 
 /// Fixed-step RK4 (shortened only to land on an output time or the horizon). Under a
@@ -50,7 +50,7 @@ impl Step for Rk4 {
         held: Held,
         h_max: f64,
         _rejected: &mut usize,
-    ) -> Result<([f64; 3], f64), ControlError> {
+    ) -> Result<([f64; 3], f64), StopReason> {
         // a remainder within rounding of one step is taken as that step
         let h = if h_max <= self.dt * (1.0 + 1e-9) {
             h_max

@@ -3,7 +3,9 @@
 use std::time::Instant;
 
 use controller_core::hybrid::Mode;
-use controller_core::simulate::{ClosedLoop, Coordinates, DormandPrince, Law, Output, Sample};
+use controller_core::simulate::{
+    ClosedLoop, Coordinates, DormandPrince, Law, Output, Sample, StopReason,
+};
 use controller_core::{ConfigError, ControlError, Gains, PolarSystem};
 use rayon::prelude::*;
 
@@ -65,7 +67,7 @@ impl Infeasible {
     pub fn kind(&self) -> &'static str {
         match self {
             Infeasible::SignCondition => "sign_condition",
-            Infeasible::Control(error) => error_kind(error),
+            Infeasible::Control(error) => error_kind(&StopReason::Control(*error)),
         }
     }
 }
@@ -85,12 +87,12 @@ pub enum Outcome {
         /// ‖x‖ at the horizon.
         last: f64,
     },
-    /// A control error ended the run.
+    /// A control error (or the integrator's step budget) ended the run.
     Stopped {
         /// When, s.
         t: f64,
         /// Which error.
-        error: ControlError,
+        error: StopReason,
     },
     /// The controller is not defined at ξ(0).
     Infeasible(Infeasible),
@@ -142,7 +144,10 @@ impl Category {
 }
 
 /// A short key for a control error.
-pub fn error_kind(error: &ControlError) -> &'static str {
+pub fn error_kind(error: &StopReason) -> &'static str {
+    let StopReason::Control(error) = error else {
+        return "step_budget";
+    };
     match error {
         ControlError::NonFiniteState { .. } => "non_finite_state",
         ControlError::RhoAlphaZero => "rho_alpha_zero",

@@ -36,7 +36,7 @@ pub(crate) struct Args {
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     let gains = match (args.omega0, args.zeta) {
         (Some(omega0), Some(zeta)) => {
-            let gains = tune(omega0, zeta, args.k2, args.m).map_err(|e| e.to_string())?;
+            let gains = tune(omega0, zeta, args.k2, args.m)?;
             if args.json {
                 return json(&gains);
             }
@@ -54,7 +54,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 m: args.m,
                 c: args.c,
             };
-            gains.validate().map_err(|e| e.to_string())?;
+            gains.validate()?;
             gains
         }
     };

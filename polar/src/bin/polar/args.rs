@@ -29,6 +29,13 @@ impl FromStr for Vector3 {
     }
 }
 
+impl std::fmt::Display for Vector3 {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let [a, b, c] = self.0;
+        write!(f, "{a},{b},{c}")
+    }
+}
+
 /// One of the paper's systems: `--system a|b`.
 #[derive(Clone, Copy, Debug, clap::ValueEnum)]
 pub(crate) enum SystemName {

@@ -69,13 +69,12 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         println!("{} conditions hold on {origin}", outcomes.len());
         return Ok(());
     }
-    Err(format!(
+    Err(Failure::Missed(format!(
         "{} of {} conditions fail: {}",
         failed.len(),
         outcomes.len(),
         failed.join(", ")
-    )
-    .into())
+    )))
 }
 
 /// Re-checks the certificate at `path` for `law`.
@@ -84,7 +83,11 @@ fn verify(law: declared::Interpreter, path: &PathBuf) -> Result<(), Failure> {
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let certificate = serde_json::from_str(&text)
         .map_err(|e| format!("{} is not a certificate: {e}", path.display()))?;
-    let boxes = declared::verify(law, &certificate)?;
+    // a certificate that does not hold is a failed check, not unreadable input
+    let boxes = declared::verify(law, &certificate).map_err(|error| match error {
+        polar::CheckError::Certificate(_) => Failure::Missed(error.to_string()),
+        other => Failure::from(other),
+    })?;
     println!("certificate {} verified: {boxes} boxes", path.display());
     Ok(())
 }

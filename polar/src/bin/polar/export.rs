@@ -18,9 +18,10 @@ enum Language {
 
 /// A declaration to export, and where.
 #[derive(clap::Args)]
+#[command(group(clap::ArgGroup::new("source").required(true).args(["system", "spec"])))]
 pub(crate) struct Args {
     /// A declaration: the body of a `polar_controller!` block (see polar/specs/).
-    #[arg(long, required_unless_present = "system", conflicts_with = "system")]
+    #[arg(long)]
     spec: Option<PathBuf>,
     /// One of the paper's systems: `a` (eq. 52) or `b` (eq. 53).
     #[arg(long, value_enum, ignore_case = true)]
@@ -47,7 +48,11 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         }
         (None, Some(SystemKind::A)) => (SYSTEM_A.to_owned(), "system_a.polar".to_owned()),
         (None, Some(SystemKind::B)) => (SYSTEM_B.to_owned(), "system_b.polar".to_owned()),
-        (None, None) => return Err("give --spec FILE or --system a|b".to_owned().into()),
+        (None, None) => {
+            return Err(Failure::Usage(
+                "give --spec FILE or --system a|b".to_owned(),
+            ))
+        }
     };
     let Language::C = args.lang;
     let export = declared::export_c(&text, &origin)?;

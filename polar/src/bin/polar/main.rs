@@ -83,28 +83,31 @@ fn main() -> ExitCode {
     }
 }
 
-/// Why a command did not finish; its exit code says which, after clap's 2 for a usage
-/// error.
+/// Why a command did not finish; its exit code says which (docs/cli.md's table).
 #[derive(Debug)]
 pub(crate) enum Failure {
-    /// A run stopped before its horizon: exit code 1.
-    Stopped(String),
-    /// Input that cannot be read, output that cannot be written, or a configuration the
-    /// controller rejects: exit code 3.
+    /// The command ran but missed its aim — a run stopped early, a goal not reached, a
+    /// condition that fails: exit code 1.
+    Missed(String),
+    /// A flag's value out of range, or work past a bound: exit code 2, as clap's own
+    /// usage errors.
+    Usage(String),
+    /// Input that cannot be read or output that cannot be written: exit code 3.
     Input(String),
 }
 
 impl Failure {
     fn code(&self) -> u8 {
         match self {
-            Failure::Stopped(_) => 1,
+            Failure::Missed(_) => 1,
+            Failure::Usage(_) => 2,
             Failure::Input(_) => 3,
         }
     }
 
     fn message(&self) -> &str {
         match self {
-            Failure::Stopped(message) | Failure::Input(message) => message,
+            Failure::Missed(message) | Failure::Usage(message) | Failure::Input(message) => message,
         }
     }
 }
@@ -118,6 +121,18 @@ impl From<polar::ReadError> for Failure {
 impl From<polar::CheckError> for Failure {
     fn from(error: polar::CheckError) -> Self {
         Failure::Input(error.to_string())
+    }
+}
+
+impl From<controller_core::ConfigError> for Failure {
+    fn from(error: controller_core::ConfigError) -> Self {
+        Failure::Usage(error.to_string())
+    }
+}
+
+impl From<polar::BuildError> for Failure {
+    fn from(error: polar::BuildError) -> Self {
+        Failure::Usage(error.to_string())
     }
 }
 

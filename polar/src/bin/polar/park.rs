@@ -6,9 +6,10 @@ use std::path::PathBuf;
 
 use controller_core::simulate::Hold;
 use controller_core::Gains;
+use controller_core::Readable;
 use polar::parking::{Manoeuvre, Parking};
 use polar::plot;
-use polar::steering::{self, Actuation, Law, VelocityLimits};
+use polar::steering::{self, Actuation, Law, VelocityLimits, STEP};
 use polar::unicycle::Pose;
 
 use crate::args::Vector3;
@@ -49,13 +50,23 @@ pub(crate) struct Args {
     out: PathBuf,
 }
 
+/// The tolerance on the pose error that counts as parked.
+const PARKED: f64 = 1e-3;
+
+/// The most steps a drive may record: every step of 1 ms (or of the hold's substep) is
+/// kept, 10⁴ s of them about half a gigabyte.
+const MAX_STEPS: f64 = 1e7;
+
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {
+    bound_the_drive(args.horizon, args.sample_period)?;
     let hold = args
         .sample_period
-        .map(|period| Hold::new(period).map_err(|e| e.to_string()))
+        .map(|period| {
+            Hold::new(period).map_err(|e| Failure::Usage(format!("--sample-period: {e}")))
+        })
         .transpose()?;
     let limits = match (args.limit_v, args.limit_omega) {
-        (Some(v), Some(omega)) => Some(VelocityLimits::new(v, omega)?),
+        (Some(v), Some(omega)) => Some(VelocityLimits::new(v, omega).map_err(limit_flag)?),
         _ => None,
     };
     if args.compare {
@@ -66,7 +77,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         return Ok(compare::run(&args.out, args.horizon, hold, limits)?);
     }
     let (Some(from), Some(to)) = (args.from, args.to) else {
-        return Err("a manoeuvre needs --from and --to".to_owned().into());
+        return Err(Failure::Usage(
+            "a manoeuvre needs --from and --to (or --compare)".to_owned(),
+        ));
     };
     let pose = |Vector3([x, y, theta]): Vector3| Pose { x, y, theta };
     let parking = match (limits, hold) {
@@ -77,7 +90,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             horizon: args.horizon,
         }
         .drive()
-        .map_err(|e| e.to_string())?,
+        .map_err(|e| Failure::Usage(format!("--from {} --to {}: {e}", from, to)))?,
         // limits and a hold act on the robot's own (v, ω): the chained-form route's law
         // driven through them
         (limits, hold) => {
@@ -88,7 +101,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             let actuation = Actuation { limits, hold };
             let run = manoeuvre
                 .drive_through(Law::ChainedForm, args.horizon, &actuation)
-                .map_err(|e| e.to_string())?;
+                .map_err(|e| Failure::Usage(format!("--from {} --to {}: {e}", from, to)))?;
             Parking::from(&run)
         }
     };
@@ -102,20 +115,73 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     std::fs::write(&csv_path, csv(&parking))
         .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
     let (v, omega) = parking.peak_inputs();
+    let settled = parking.settling_time(PARKED);
     println!(
-        "final pose error {:.2e} (max of |x − xd|, |y − yd|, |θ ⊖ θd|); within 1e-3 from {} s; \
-         max |v| = {v:.3} m/s, max |ω| = {omega:.3} rad/s; path.svg, inputs.svg and \
+        "final pose error {:.2e} (max of |x − xd|, |y − yd|, |θ ⊖ θd|); within {PARKED:e} \
+         {}; max |v| = {v:.3} m/s, max |ω| = {omega:.3} rad/s; path.svg, inputs.svg and \
          parking.csv in {}",
         parking.final_error(),
-        parking
-            .settling_time(1e-3)
-            .map_or_else(|| "never".to_owned(), |t| format!("{t:.2}")),
+        settled.map_or_else(|| "never".to_owned(), |t| format!("from {t:.2} s")),
         args.out.display()
     );
-    match parking.stopped {
-        Some(reason) => Err(Failure::Stopped(format!("the run stopped early {reason}"))),
-        None => Ok(()),
+    match (&parking.stopped, settled) {
+        (Some(reason), _) => Err(Failure::Missed(format!("the run stopped early {reason}"))),
+        (None, None) => Err(Failure::Missed(format!(
+            "the robot is not within {PARKED:e} of the goal by the horizon, {} s (final pose \
+             error {:.2e}): give a longer --horizon",
+            args.horizon,
+            parking.final_error()
+        ))),
+        (None, Some(_)) => Ok(()),
     }
+}
+
+/// A horizon that is positive and, at the drive's step, at most [`MAX_STEPS`] steps; a
+/// sampling period within the horizon.
+pub(crate) fn bound_the_drive(horizon: f64, sample_period: Option<f64>) -> Result<(), Failure> {
+    if !(horizon.is_finite() && horizon > 0.0) {
+        return Err(Failure::Usage(format!(
+            "--horizon must be positive and finite, got {}",
+            Readable(horizon)
+        )));
+    }
+    let mut step = STEP;
+    if let Some(period) = sample_period {
+        if !(period.is_finite() && period > 0.0) {
+            return Err(Failure::Usage(format!(
+                "--sample-period must be positive and finite, got {}",
+                Readable(period)
+            )));
+        }
+        if period > horizon {
+            return Err(Failure::Usage(format!(
+                "--sample-period {} s is longer than the horizon {} s",
+                Readable(period),
+                Readable(horizon)
+            )));
+        }
+        step = step.min(period);
+    }
+    let steps = horizon / step;
+    if steps > MAX_STEPS {
+        return Err(Failure::Usage(format!(
+            "--horizon {} s at steps of {} s asks for {steps:.3e} recorded steps, more than \
+             the bound {MAX_STEPS:e}",
+            Readable(horizon),
+            Readable(step)
+        )));
+    }
+    Ok(())
+}
+
+/// A velocity limit out of range, named as its flag.
+fn limit_flag(message: String) -> Failure {
+    let flag = if message.contains("|v|") {
+        "--limit-v"
+    } else {
+        "--limit-omega"
+    };
+    Failure::Usage(format!("{flag}: {message}"))
 }
 
 fn csv(parking: &Parking) -> String {

@@ -178,7 +178,7 @@ fn hopping(args: &Args) -> Result<(), Failure> {
     .map_err(|e| e.to_string())?;
     println!("{} written", figure.display());
     match run.stopped {
-        Some(reason) => Err(Failure::Stopped(format!(
+        Some(reason) => Err(Failure::Missed(format!(
             "the hopping robot's run stopped early: {reason}"
         ))),
         None => Ok(()),

@@ -7,6 +7,9 @@ use polar::experiments::SystemKind;
 use polar::plot::{self, SweepSeries};
 use polar::sampled::{longest_period, markdown, periods, run, SampledRun};
 
+/// The most periods: each is a run of both systems.
+const MAX_COUNT: usize = 1000;
+
 /// Where to write, and how many periods.
 #[derive(clap::Args)]
 // a negative number is a value, answered by its own check (`--k1 -1`), not a flag
@@ -21,8 +24,11 @@ pub(crate) struct Args {
 }
 
 pub(crate) fn run_sweep(args: &Args) -> Result<(), Failure> {
-    if args.count < 2 {
-        return Err(format!("--count must be at least 2, got {}", args.count).into());
+    if !(2..=MAX_COUNT).contains(&args.count) {
+        return Err(Failure::Usage(format!(
+            "--count must be between 2 and {MAX_COUNT}, got {}",
+            args.count
+        )));
     }
     std::fs::create_dir_all(&args.out)
         .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;

@@ -4,12 +4,12 @@ use crate::Failure;
 use std::path::PathBuf;
 
 use controller_core::angle::Omega;
-use controller_core::hybrid::Hybrid;
-use controller_core::simulate::{Hold, MeasurementNoise, Trajectory};
-use controller_core::{ControlledSystem, Gains, Limits, PolarSystem};
+use controller_core::simulate::Trajectory;
+use controller_core::{ControlledSystem, Gains, PolarSystem};
 use polar::declared::{self, Declared};
-use polar::experiments::{Experiment, Integrator, Simulation, SystemKind};
+use polar::experiments::{Experiment, Simulation, SystemKind};
 use polar::plot;
+use polar::settings::{Method, RunSettings};
 use polar::start;
 use polar::summary::{summarize, summarize_run, Label};
 use systems::{SystemA, SystemB};
@@ -29,9 +29,10 @@ enum IntegratorName {
 #[derive(clap::Args)]
 // a negative number is a value, answered by its own check (`--k1 -1`), not a flag
 #[command(allow_negative_numbers = true)]
+#[command(group(clap::ArgGroup::new("source").required(true).args(["system", "spec"])))]
 pub(crate) struct Args {
     /// The system: `a` (eq. 52) or `b` (eq. 53).
-    #[arg(long, value_enum, ignore_case = true, required_unless_present = "spec")]
+    #[arg(long, value_enum, ignore_case = true)]
     system: Option<SystemName>,
     /// A file declaring the system, as the body of a `polar_controller!` block (see
     /// polar/specs/): its law is derived and interpreted at run time.
@@ -60,19 +61,19 @@ pub(crate) struct Args {
     #[arg(long, default_value_t = Gains::PAPER.c)]
     c: f64,
     /// The horizon, s.
-    #[arg(long, default_value_t = 15.0)]
+    #[arg(long, default_value_t = RunSettings::DEFAULT.horizon)]
     horizon: f64,
     /// `rk4` (fixed step --dt) or `dopri` (adaptive, --rtol, --atol).
     #[arg(long, value_enum, default_value_t = IntegratorName::Rk4)]
     integrator: IntegratorName,
-    /// RK4 step, s.
-    #[arg(long, default_value_t = 1e-3)]
+    /// RK4 step, s: at most --every and --sample-period, where steps end.
+    #[arg(long, default_value_t = RunSettings::DEFAULT.dt)]
     dt: f64,
-    /// Dormand–Prince relative tolerance.
-    #[arg(long, default_value_t = 1e-10)]
+    /// Dormand–Prince relative tolerance, in [1e-13, 1].
+    #[arg(long, default_value_t = RunSettings::DEFAULT.rtol)]
     rtol: f64,
     /// Dormand–Prince absolute tolerance.
-    #[arg(long, default_value_t = 1e-14)]
+    #[arg(long, default_value_t = RunSettings::DEFAULT.atol)]
     atol: f64,
     /// Use the hybrid law with this dead zone ε (Proposition 4).
     #[arg(long)]
@@ -100,12 +101,20 @@ pub(crate) struct Args {
     /// controller measures, drawn anew at every integration step.
     #[arg(long, value_name = "SIGMA")]
     noise: Option<f64>,
-    /// The seed of the measurement noise: equal seeds give equal runs (needs --noise).
-    #[arg(long, value_name = "N", requires = "noise", default_value_t = 0)]
-    seed: u64,
-    /// Recording interval, s.
-    #[arg(long, default_value_t = 0.01)]
+    /// The seed of the measurement noise: equal seeds give equal runs (needs --noise;
+    /// 0 unless given).
+    #[arg(long, value_name = "N", requires = "noise")]
+    seed: Option<u64>,
+    /// Recording interval, s: at most the horizon, at most --max-samples of them.
+    #[arg(long, default_value_t = RunSettings::DEFAULT.every)]
     every: f64,
+    /// The most fixed steps (horizon / dt) or sampling instants (horizon / period) a run
+    /// may take.
+    #[arg(long, value_name = "N", default_value_t = RunSettings::MAX_STEPS)]
+    max_steps: f64,
+    /// The most samples (horizon / every) a run may record.
+    #[arg(long, value_name = "N", default_value_t = RunSettings::MAX_SAMPLES)]
+    max_samples: f64,
     /// Write the samples as CSV here.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -132,9 +141,9 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 .map(|(name, value)| (name.as_str(), *value))
                 .collect();
             law.bind_params(&params)
-                .map_err(|e| format!("{e} (give it with --param NAME=VALUE)"))?;
-            let system = Declared::new(law, args.target.0, gains).map_err(|e| e.to_string())?;
-            start::check(&system, &simulation)?;
+                .map_err(|e| Failure::Usage(format!("--param: {e} (give it as NAME=VALUE)")))?;
+            let system = Declared::new(law, args.target.0, gains)?;
+            start::check(&system, &simulation).map_err(infeasible_start)?;
             let trajectory = simulation.run(&system);
             let label = Label {
                 name: "simulate",
@@ -152,13 +161,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 gains,
                 ..Experiment::paper("simulate", "", kind, simulation.xi0).simulated(simulation)
             };
-            start::check_experiment(&experiment)?;
-            let trajectory = experiment.run().map_err(|e| e.to_string())?;
+            start::check_experiment(&experiment).map_err(infeasible_start)?;
+            let trajectory = experiment.run()?;
             let summary = summarize(&experiment, omega(kind), &trajectory);
             let title = format!("System {kind:?} from {:?}", experiment.simulation.xi0);
             (summary, trajectory, title)
         }
-        (None, None) => return Err("give --system or --spec".to_owned().into()),
+        (None, None) => return Err(Failure::Usage("give --system or --spec".to_owned())),
     };
     if let Some(path) = &args.csv {
         std::fs::write(path, polar::table::csv(&trajectory))
@@ -177,51 +186,46 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?
     );
     match trajectory.stopped {
-        Some(error) => Err(Failure::Stopped(format!("the run stopped early {error}"))),
+        Some(error) => Err(Failure::Missed(format!("the run stopped early {error}"))),
         None => Ok(()),
     }
 }
 
-/// How the flags say to simulate.
-fn simulation(args: &Args) -> Result<Simulation, String> {
-    let integrator = match args.integrator {
-        IntegratorName::Rk4 => Integrator::Rk4 { dt: args.dt },
-        IntegratorName::Dopri => Integrator::DormandPrince {
-            rtol: args.rtol,
-            atol: args.atol,
-        },
-    };
-    let hybrid = match (args.hybrid, args.hysteresis) {
-        (Some(eps), out) => {
-            Some(Hybrid::with_hysteresis(eps, out.unwrap_or(eps)).map_err(|e| e.to_string())?)
-        }
-        (None, _) => None,
-    };
-    let limits = match (args.limit_u1, args.limit_u2) {
-        (Some(u1), Some(u2)) => Some(Limits::new(u1, u2).map_err(|e| e.to_string())?),
-        _ => None,
-    };
-    let hold = args
-        .sample_period
-        .map(Hold::new)
-        .transpose()
-        .map_err(|e| e.to_string())?;
-    let simulation = Simulation {
+/// A start the controller is not defined at, or a gain or target out of range: named as
+/// the flags that set them.
+fn infeasible_start(error: start::StartError) -> Failure {
+    match error {
+        start::StartError::Infeasible(why) => Failure::Usage(format!("--xi0 {why}")),
+        config => Failure::Usage(config.to_string()),
+    }
+}
+
+/// How the flags say to simulate, validated as Python's `simulate` validates its keywords.
+fn simulation(args: &Args) -> Result<Simulation, Failure> {
+    let settings = RunSettings {
         xi0: args.xi0.0,
         horizon: args.horizon,
-        hybrid,
-        limits,
-        hold,
-        coordinates: args.coordinates.into(),
-        integrator,
+        method: match args.integrator {
+            IntegratorName::Rk4 => Method::Rk4,
+            IntegratorName::Dopri => Method::DormandPrince,
+        },
+        dt: args.dt,
+        rtol: args.rtol,
+        atol: args.atol,
         every: args.every,
-        noise: args.noise.map(|sigma| MeasurementNoise {
-            sigma,
-            seed: args.seed,
-        }),
+        hybrid: args.hybrid,
+        hysteresis: args.hysteresis,
+        limits: args.limit_u1.zip(args.limit_u2).map(|(u1, u2)| [u1, u2]),
+        sample_period: args.sample_period,
+        coordinates: args.coordinates.into(),
+        noise: args.noise,
+        seed: args.seed,
+        max_steps: args.max_steps,
+        max_samples: args.max_samples,
     };
-    simulation.validate().map_err(|e| format!("--{e}"))?;
-    Ok(simulation)
+    settings
+        .simulation()
+        .map_err(|error| Failure::Usage(error.for_cli()))
 }
 
 fn gains(args: &Args) -> Gains {

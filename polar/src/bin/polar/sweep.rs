@@ -9,7 +9,7 @@ use std::time::Instant;
 
 use controller_core::hybrid::Hybrid;
 use controller_core::simulate::Law;
-use controller_core::ControlledSystem;
+use controller_core::{ControlledSystem, Readable};
 use polar::declared::{self, Declared};
 use polar::experiments::SystemKind;
 use polar::plot;
@@ -19,6 +19,9 @@ use polar::sweep::{
 };
 
 use crate::args::{CoordinatesName, Vector3};
+
+/// The most goal checks (horizon / 0.1 s) one run of the sweep may record.
+const MAX_SAMPLES_PER_RUN: f64 = 1e7;
 
 /// Which plane of initial states.
 #[derive(Clone, Copy, Debug, clap::ValueEnum)]
@@ -73,6 +76,9 @@ pub(crate) struct Args {
     /// Output directory for the heat maps, the per-cell CSVs and sweep.json.
     #[arg(long, default_value = "sweep")]
     out: PathBuf,
+    /// The most cells (resolution²) a sweep may have: each is a run, and each is kept.
+    #[arg(long, value_name = "N", default_value_t = 1e6)]
+    max_cells: f64,
     /// Simulate on N threads (default: one per core).
     #[arg(long, value_name = "N")]
     jobs: Option<NonZeroUsize>,
@@ -92,11 +98,11 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     let pool = pool
         .build()
         .map_err(|e| format!("cannot start the threads: {e}"))?;
-    Ok(pool.install(|| sweep_all(args, &grid, &settings, hybrid))?)
+    pool.install(|| sweep_all(args, &grid, &settings, hybrid))
 }
 
 /// Both systems under both laws, on the current thread pool, and their outputs.
-fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> Result<(), String> {
+fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> Result<(), Failure> {
     let started = Instant::now();
     let mut sweeps = Vec::new();
     match &args.spec {
@@ -122,7 +128,8 @@ fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> R
                 for law in [Law::Original, Law::Hybrid(hybrid)] {
                     let name = format!("System {system:?}, {} law", law_name(law));
                     sweeps.push(with_progress(&name, grid, args.quiet, |progress| {
-                        sweep(system, law, grid, settings, progress).map_err(|e| e.to_string())
+                        sweep(system, law, grid, settings, progress)
+                            .map_err(|e| Failure::Usage(format!("--target {}: {e}", args.target)))
                     })?);
                 }
             }
@@ -144,16 +151,35 @@ fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> R
 }
 
 /// The grid, the settings and the hybrid switch the flags describe.
-fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), String> {
+fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), Failure> {
     let positive = |name: &str, value: f64| {
         if value.is_finite() && value > 0.0 {
             Ok(value)
         } else {
-            Err(format!("--{name} must be positive, got {value}"))
+            Err(Failure::Usage(format!(
+                "--{name} must be positive and finite, got {}",
+                Readable(value)
+            )))
         }
     };
     if args.resolution == 0 {
-        return Err("--resolution must be at least 1".to_owned());
+        return Err(Failure::Usage("--resolution must be at least 1".to_owned()));
+    }
+    let cells = (args.resolution as f64).powi(2);
+    if cells > args.max_cells {
+        return Err(Failure::Usage(format!(
+            "--resolution {} asks for {cells:.3e} cells per sweep, more than the bound {:e} \
+             (raise it with --max-cells)",
+            args.resolution, args.max_cells
+        )));
+    }
+    let samples = args.horizon / Settings::PAPER.every;
+    if samples > MAX_SAMPLES_PER_RUN {
+        return Err(Failure::Usage(format!(
+            "--horizon {} s asks for {samples:.3e} goal checks per run, more than the bound \
+             {MAX_SAMPLES_PER_RUN:e}",
+            Readable(args.horizon)
+        )));
     }
     let half_width = positive("span", args.span)?;
     let plane = match args.plane {
@@ -172,7 +198,8 @@ fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), String> {
         coordinates: args.coordinates.into(),
         ..Settings::PAPER
     };
-    let hybrid = Hybrid::switch(positive("eps", args.eps)?).map_err(|e| e.to_string())?;
+    let hybrid = Hybrid::switch(positive("eps", args.eps)?)
+        .map_err(|e| Failure::Usage(format!("--eps: {e}")))?;
     let grid = Grid::new(plane, args.resolution, args.target.0);
     Ok((grid, settings, hybrid))
 }
@@ -183,14 +210,14 @@ fn declared_system(
     params: &[(String, f64)],
     grid: &Grid,
     settings: &Settings,
-) -> Result<Declared, String> {
+) -> Result<Declared, Failure> {
     let origin = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {origin}: {e}"))?;
-    let mut law = declared::parse(&text, &origin).map_err(|e| e.to_string())?;
+    let mut law = declared::parse(&text, &origin)?;
     let params: Vec<(&str, f64)> = params.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     law.bind_params(&params)
-        .map_err(|e| format!("{e} (give it with --param NAME=VALUE)"))?;
-    Declared::new(law, grid.target, settings.gains).map_err(|e| e.to_string())
+        .map_err(|e| Failure::Usage(format!("--param: {e} (give it as NAME=VALUE)")))?;
+    Ok(Declared::new(law, grid.target, settings.gains)?)
 }
 
 /// One sweep named `name`, run by `run` with a progress callback that reports on stderr
@@ -199,8 +226,8 @@ fn with_progress(
     name: &str,
     grid: &Grid,
     quiet: bool,
-    run: impl FnOnce(&(dyn Fn() + Sync)) -> Result<Sweep, String>,
-) -> Result<Sweep, String> {
+    run: impl FnOnce(&(dyn Fn() + Sync)) -> Result<Sweep, Failure>,
+) -> Result<Sweep, Failure> {
     let total = grid.cell_count();
     let step = total.div_ceil(10);
     let done = AtomicUsize::new(0);
