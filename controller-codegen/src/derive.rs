@@ -25,6 +25,9 @@ pub(crate) struct Derivation {
     pub(crate) from_error: MethodRoots,
     /// The error variables x1, x2, x3 of `from_error`.
     pub(crate) error_vars: [ExprId; 3],
+    /// u1's parts (31) = S − D u2 in x, for an error too small to square: S, the
+    /// steering over h1 g11 (no ρα in it), and D = (h2 + h1 g21)/(h1 g11).
+    pub(crate) small_error: [ExprId; 2],
     /// What both compute from the target and the gains alone: computed once, by `new`.
     pub(crate) constants: Vec<ExprId>,
     /// The further quantities the certified conditions bound.
@@ -160,6 +163,10 @@ pub(crate) struct ControlLaw {
     pub(crate) u2: ExprId,
     pub(crate) h1_g11: ExprId,
     pub(crate) gamma_dbeta_at_state: ExprId,
+    /// u1 = S − D u2 with S the steering over h1 g11 and D = (h2 + h1 g21)/(h1 g11),
+    /// in ξ: the compensation of (31) is −D u2 exactly.
+    pub(crate) steering: ExprId,
+    pub(crate) drift: ExprId,
 }
 
 /// Derives the law of `system`.
@@ -220,7 +227,9 @@ pub(crate) fn derive(mut system: System) -> Derivation {
         ],
         groups: Vec::new(),
     };
-    let (error_vars, mut from_error) = in_error(&mut system, &from_state);
+    let (error_vars, pairs, mut from_error) = in_error(&mut system, &from_state);
+    let small_error =
+        [control.steering, control.drift].map(|root| system.arena.substitute_all(root, &pairs));
     let constants = factor_and_share(&mut system, &parts, [&mut from_state, &mut from_error]);
     Derivation {
         system,
@@ -229,6 +238,7 @@ pub(crate) fn derive(mut system: System) -> Derivation {
         from_state,
         from_error,
         error_vars,
+        small_error,
         constants,
         bounded,
     }
@@ -271,8 +281,11 @@ fn factor_and_share(
 }
 
 /// The roots of `from_state` with ξ = x + ξd, in new variables x (named so that no
-/// declaration can use the names).
-fn in_error(system: &mut System, from_state: &MethodRoots) -> ([ExprId; 3], MethodRoots) {
+/// declaration can use the names); and the substitution, for further roots.
+fn in_error(
+    system: &mut System,
+    from_state: &MethodRoots,
+) -> ([ExprId; 3], Vec<(Symbol, ExprId)>, MethodRoots) {
     let a = &mut system.arena;
     let error_vars = ["x₁", "x₂", "x₃"].map(|name| a.var(name));
     let pairs: Vec<(Symbol, ExprId)> = (0..3)
@@ -284,7 +297,7 @@ fn in_error(system: &mut System, from_state: &MethodRoots) -> ([ExprId; 3], Meth
     let polar = from_state.polar.map(|root| a.substitute_all(root, &pairs));
     let law = from_state.law.map(|root| a.substitute_all(root, &pairs));
     let groups = Vec::new();
-    (error_vars, MethodRoots { polar, law, groups })
+    (error_vars, pairs, MethodRoots { polar, law, groups })
 }
 
 /// `[ρα, α, ρβ, β, cos(β − α), β0]` from the error x: ρα = ‖x*‖, α = arg x*,
@@ -446,6 +459,12 @@ fn control_law(system: &mut System, law: &Quantities) -> ControlLaw {
     let h1_g11 = a.mul(law.h1, system.g11);
     let numerator = a.add(steering, compensation);
     let u1 = a.div(numerator, h1_g11);
+    let steering_part = a.div(steering, h1_g11);
+    let drift_part = {
+        let h1_g21 = a.mul(law.h1, system.g2[0]);
+        let drift = a.add(law.h2, h1_g21);
+        a.div(drift, h1_g11)
+    };
     // β0 as the expression in ξd it is, so that its trigonometry becomes algebra too
     let in_state = [
         (
@@ -464,6 +483,8 @@ fn control_law(system: &mut System, law: &Quantities) -> ControlLaw {
         u2: a.substitute_all(u2, &in_state),
         h1_g11,
         gamma_dbeta_at_state: a.substitute_all(law.gamma_dbeta, &in_state),
+        steering: a.substitute_all(steering_part, &in_state),
+        drift: a.substitute_all(drift_part, &in_state),
     }
 }
 

@@ -30,6 +30,7 @@ pub(crate) fn items(
     });
     let (control_from_state, count) = control(law, Measured::State);
     let (control_from_error, _) = control(law, Measured::Error);
+    let (control_from_rescaled_error, _) = control(law, Measured::RescaledError);
     let docs = docs::law_docs(law, count);
     let accessors = accessors(law, name);
     let constant_count = law.constants.len();
@@ -84,6 +85,7 @@ pub(crate) fn items(
             #constructor
             #control_from_state
             #control_from_error
+            #control_from_rescaled_error
             #accessors
         }
 
@@ -361,6 +363,9 @@ enum Measured {
     /// The error x itself: ρα and α come from x without cancellation; ξ = x + ξd is
     /// formed only for the vector fields.
     Error,
+    /// The error with x* scaled into range (`controller_core::small_error`): the law's
+    /// parts S and D too, and u put back together at the true ρα.
+    RescaledError,
 }
 
 /// The inputs of a control method: the measured vector, the target, the gains.
@@ -368,7 +373,7 @@ fn control_inputs(law: &Derivation, measured: Measured, input: &Ident) -> Inputs
     let scalar = law.system.scalar;
     match measured {
         Measured::State => state_and_parameters(law, input, scalar),
-        Measured::Error => {
+        Measured::Error | Measured::RescaledError => {
             let mut inputs = components(law.error_vars, "x", &quote!(#input));
             let parameters = state_and_parameters(law, input, scalar).0;
             inputs.extend(parameters.into_iter().skip(3));
@@ -404,7 +409,7 @@ fn stages<'a>(
     // tested on the vectors x* and g*2, without an atan2
     let roots = match measured {
         Measured::State => &law.from_state,
-        Measured::Error => &law.from_error,
+        Measured::Error | Measured::RescaledError => &law.from_error,
     };
     inputs.define(&mut emitter);
     define_constants(law, &mut emitter);
@@ -422,10 +427,9 @@ fn stages<'a>(
 /// `control(xi)` or `control_from_error(x)`: the polar coordinates, the feasibility
 /// checks, then u1 (31), u2 (27); and the operation count of u1 and u2.
 fn control(law: &Derivation, measured: Measured) -> (TokenStream, OpCount) {
-    let xi = local(if measured == Measured::State {
-        "xi"
-    } else {
-        "x"
+    let xi = local(match measured {
+        Measured::State => "xi",
+        Measured::Error | Measured::RescaledError => "x",
     });
     let scalar = law.system.scalar;
     let ty = scalar.ident();
@@ -435,10 +439,13 @@ fn control(law: &Derivation, measured: Measured) -> (TokenStream, OpCount) {
     };
     let path = &math.0;
     let inputs = control_inputs(law, measured, &xi);
-    let stage2 = match measured {
-        Measured::State => law.from_state.law,
-        Measured::Error => law.from_error.law,
+    let mut stage2 = match measured {
+        Measured::State => law.from_state.law.to_vec(),
+        Measured::Error | Measured::RescaledError => law.from_error.law.to_vec(),
     };
+    if measured == Measured::RescaledError {
+        stage2.extend(law.small_error);
+    }
     let (emitter, polar, law_code) = stages(law, measured, &inputs, &math, &stage2);
     let lets = inputs.lets(&emitter, scalar);
     // the law as SymPy counts it: u1 and u2, without the values only the checks use
@@ -449,20 +456,80 @@ fn control(law: &Derivation, measured: Measured) -> (TokenStream, OpCount) {
     let cos_m = local("cos_m");
     let (polar_bindings, polar_values) = (&polar.bindings, &polar.outputs);
     let (law_bindings, law_values) = (&law_code.bindings, &law_code.outputs);
-    let law_names = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
-    let [u1, u2, h1_g11, gamma_dbeta] = &law_names;
+    let mut law_names: Vec<Ident> = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local).to_vec();
+    let [u1, u2, h1_g11, gamma_dbeta] = ["u1", "u2", "h1_g11", "gamma_dbeta"].map(local);
     let error = quote!(::controller_core::ControlError);
     let feasibility = quote!(::controller_core::feasibility);
-    let (method, doc) = match measured {
+    let small_error = quote!(::controller_core::small_error);
+    let rescaled = local("rescaled");
+    let zero = quote!(::controller_core::Control { u1: 0.0, u2: 0.0 });
+    let (signature, doc, prelude, finish) = match measured {
         Measured::State => (
-            method_name("control"),
-            "The control u2 (eq. 27), u1 (eq. 31) at the state `xi` (ξ).",
+            quote!(pub fn control(&self, #xi: &[#ty; 3])),
+            "The control u2 (eq. 27), u1 (eq. 31) at the state `xi` (ξ); u = 0 at the \
+             target itself.",
+            quote! {
+                if #xi.iter().zip(&self.target).all(|(&v, &t)| f64::from(v) == t) {
+                    return Ok(#zero);
+                }
+            },
+            quote!(#feasibility::control(#u1, #u2, #h1_g11, #gamma_dbeta)),
         ),
         Measured::Error => (
-            method_name("control_from_error"),
+            quote!(pub fn control_from_error(&self, #xi: &[#ty; 3])),
             "The control u2 (eq. 27), u1 (eq. 31) at the error `x` = ξ − ξd, with ρα and α \
-             computed from x itself: no cancellation when x is small.",
+             computed from x itself: no cancellation when x is small, no underflow when x* \
+             is too small to square, the local law (49) once x* is subnormal \
+             (`controller_core::small_error`), and u = 0 at x = 0.",
+            {
+                let local = match scalar {
+                    Scalar::F64 => quote! {
+                        let xi = [0, 1, 2].map(|i| #xi[i] + self.target[i]);
+                        return ::controller_core::hybrid::local_law(self.gains.k1, self.g1(&xi)[0], #xi[0]);
+                    },
+                    Scalar::F32 => quote! {
+                        let xi = [0, 1, 2].map(|i| f64::from(#xi[i]) + self.target[i]);
+                        return ::controller_core::hybrid::local_law(
+                            self.gains.k1,
+                            self.g1(&xi)[0],
+                            f64::from(#xi[0]),
+                        )
+                        .map(|c| ::controller_core::Control { u1: c.u1 as f32, u2: c.u2 as f32 });
+                    },
+                };
+                quote! {
+                    if #small_error::is_equilibrium(#xi) {
+                        return Ok(#zero);
+                    }
+                    // x* subnormal: its direction is rounding noise, the law its limit (49)
+                    if #small_error::direction_lost(#xi) {
+                        #local
+                    }
+                    if let Some(#rescaled) = #small_error::rescale(#xi) {
+                        return self.control_from_rescaled_error(&#rescaled);
+                    }
+                }
+            },
+            quote!(#feasibility::control(#u1, #u2, #h1_g11, #gamma_dbeta)),
         ),
+        Measured::RescaledError => {
+            let [steering, drift] = ["steering", "drift"].map(local);
+            law_names.extend([steering.clone(), drift.clone()]);
+            (
+                quote!(fn control_from_rescaled_error(
+                    &self,
+                    #rescaled: &#small_error::Rescaled<#ty>,
+                )),
+                "The control at an error whose x* is too small to square, from the law at \
+                 its rescaled `x` (`controller_core::small_error`): u2 (27) scaled back, \
+                 u1 (31) = S − D u2.",
+                quote!(let #xi = &#rescaled.x;),
+                quote! {
+                    let (#u1, #u2) = #small_error::combine(#rescaled.factor, #u2, #steering, #drift);
+                    #feasibility::control(#u1, #u2, #h1_g11, #gamma_dbeta)
+                },
+            )
+        }
     };
     let code = quote! {
         #[doc = #doc]
@@ -472,9 +539,10 @@ fn control(law: &Derivation, measured: Measured) -> (TokenStream, OpCount) {
         /// A non-finite state, ρα = 0, β ∉ Ω, α in neither Ω nor Ω′, h1 g11 = 0,
         /// ∂γ/∂β = 0, or a non-finite result: never a NaN in place of a control.
         #[inline]
-        pub fn #method(&self, #xi: &[#ty; 3])
+        #signature
             -> ::core::result::Result<::controller_core::Control<#ty>, #error>
         {
+            #prelude
             #feasibility::state(#xi)?;
             #lets
             #(#polar_bindings)*
@@ -483,7 +551,7 @@ fn control(law: &Derivation, measured: Measured) -> (TokenStream, OpCount) {
             let #cos_m: #ty = #path::powi(#cos_beta_alpha, self.gains.m as i32);
             #(#law_bindings)*
             #(let #law_names: #ty = #law_values;)*
-            #feasibility::control(#u1, #u2, #h1_g11, #gamma_dbeta)
+            #finish
         }
     };
     (code, count)
@@ -508,11 +576,6 @@ fn trait_control(law: &Derivation, name: &Ident) -> (TokenStream, TokenStream) {
             )
         }
     }
-}
-
-/// A method name, resolved at the call site (the caller calls it).
-fn method_name(name: &str) -> Ident {
-    Ident::new(name, Span::call_site())
 }
 
 /// The other methods: polar coordinates, vector fields, h1, h2, γ and its partials.

@@ -460,6 +460,13 @@ fn control_function(law: &Derivation, names: &Names, scalar: Scalar) -> String {
         e("NULL_ARGUMENT"),
         e("NON_FINITE_STATE")
     );
+    // the equilibrium: the law is u = 0 at the target itself
+    let _ = writeln!(
+        body,
+        "    if (xi[0] == ctl->target[0] && xi[1] == ctl->target[1] && xi[2] == ctl->target[2]) \
+         {{\n        u[0] = 0;\n        u[1] = 0;\n        return {};\n    }}",
+        names.ok()
+    );
     for binding in &polar.bindings {
         let _ = writeln!(body, "    {binding}");
     }

@@ -131,7 +131,10 @@ impl Interpreter {
             fields: Tape::new(arena, &fields),
             angles: Tape::new(arena, &angles),
             error_polar: Tape::new(arena, &law.from_error.polar),
-            error_law: Tape::new(arena, &law.from_error.law),
+            error_law: Tape::new(
+                arena,
+                &[law.from_error.law.as_slice(), &law.small_error].concat(),
+            ),
             law: Tape::new(arena, &[law.control.u1, law.control.u2]),
             beta0: Tape::new(arena, &[parts.beta0_at_target]),
             slots: Slots {
@@ -329,14 +332,15 @@ impl Interpreter {
     }
 
     /// From the error x = ξ − ξd itself, with no cancellation: `[ρα, ρβ, cos(β − α), x2,
-    /// x3, g22, g23, u1, u2, h1 g11, ∂γ/∂β]`, unchecked (see [`control`](Self::control)).
+    /// x3, g22, g23, u1, u2, h1 g11, ∂γ/∂β, S, D]`, unchecked (see
+    /// [`control`](Self::control)); u1 = S − D u2 (`controller_core::small_error`).
     pub fn control_from_error(
         &self,
         x: &[f64; 3],
         target: &[f64; 3],
         gains: [f64; 4],
         beta0: f64,
-    ) -> [f64; 11] {
+    ) -> [f64; 13] {
         let mut env = self.environment(&[0.0; 3], target, gains, beta0);
         for (slot, value) in self.slots.error.iter().zip(x) {
             env[*slot] = *value;

@@ -85,19 +85,27 @@ impl Hybrid {
     ) -> Result<Control, ControlError> {
         match mode {
             Mode::Polar => polar(),
-            Mode::Local => {
-                let g11 = system.g1(xi)[0];
-                if g11 == 0.0 || !g11.is_finite() {
-                    return Err(ControlError::G11Vanishes { g11 });
-                }
-                let u1 = -(system.gains().k1 / g11) * x[0];
-                if !u1.is_finite() {
-                    return Err(ControlError::NonFiniteControl { u1, u2: 0.0 });
-                }
-                Ok(Control { u1, u2: 0.0 })
-            }
+            Mode::Local => local_law(system.gains().k1, system.g1(xi)[0], x[0]),
         }
     }
+}
+
+/// The local law (49): u1 = −(k1/g11) x1, u2 = 0, which holds x* still and drives
+/// x1 → 0.
+///
+/// # Errors
+///
+/// [`ControlError::G11Vanishes`] where g11 is 0 or not finite, or
+/// [`ControlError::NonFiniteControl`].
+pub fn local_law(k1: f64, g11: f64, x1: f64) -> Result<Control, ControlError> {
+    if g11 == 0.0 || !g11.is_finite() {
+        return Err(ControlError::G11Vanishes { g11 });
+    }
+    let u1 = -(k1 / g11) * x1;
+    if !u1.is_finite() {
+        return Err(ControlError::NonFiniteControl { u1, u2: 0.0 });
+    }
+    Ok(Control { u1, u2: 0.0 })
 }
 
 #[cfg(test)]

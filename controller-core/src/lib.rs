@@ -55,6 +55,7 @@ pub mod math;
 mod readable;
 #[cfg(feature = "std")]
 pub mod simulate;
+pub mod small_error;
 mod system;
 mod vectors;
 

@@ -6,8 +6,8 @@ pub use controller_codegen::interpret::Interpreter;
 use controller_core::angle::{Directions, Omega};
 use controller_core::check::certify::Certificate;
 use controller_core::check::{run_with_certificate, Condition, Region, Report, Violation};
-use controller_core::feasibility;
 use controller_core::number::Number;
+use controller_core::{feasibility, hybrid, small_error};
 use controller_core::{AngleQuantities, Enclosed, StateQuantities};
 use controller_core::{
     ConfigError, Control, ControlError, ControlledSystem, Gains, Polar, PolarSystem,
@@ -270,6 +270,9 @@ impl ControlledSystem for Declared {
     /// interpreted.
     fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError> {
         feasibility::state(xi)?;
+        if xi == &self.target {
+            return Ok(Control { u1: 0.0, u2: 0.0 });
+        }
         if let Some(compiled) = &self.compiled {
             let [rho_alpha, g22, g23, x2, x3, u1, u2, h1_g11, gamma_dbeta] = compiled.run(xi);
             feasibility::polar(
@@ -291,12 +294,23 @@ impl ControlledSystem for Declared {
         feasibility::control(u1, u2, h1_g11, gamma_dbeta)
     }
 
-    /// As the generated `control_from_error`: the law with ρα and α from x itself.
+    /// As the generated `control_from_error`: the law with ρα and α from x itself, an x*
+    /// too small to square scaled into range first, and u = 0 at x = 0.
     fn control_from_error(&self, x: &[f64; 3]) -> Result<Control, ControlError> {
         feasibility::state(x)?;
-        let [rho_alpha, _, _, x2, x3, g22, g23, u1, u2, h1_g11, gamma_dbeta] = self
-            .law
-            .control_from_error(x, &self.target, self.gains_array(), self.beta0);
+        if small_error::is_equilibrium(x) {
+            return Ok(Control { u1: 0.0, u2: 0.0 });
+        }
+        // x* subnormal: its direction is rounding noise, the law its limit (49)
+        if small_error::direction_lost(x) {
+            let xi = [0, 1, 2].map(|i| x[i] + self.target[i]);
+            return hybrid::local_law(self.gains.k1, self.g1(&xi)[0], x[0]);
+        }
+        let rescaled = small_error::rescale(x);
+        let at = rescaled.map_or(*x, |rescaled| rescaled.x);
+        let [rho_alpha, _, _, x2, x3, g22, g23, u1, u2, h1_g11, gamma_dbeta, steering, drift] =
+            self.law
+                .control_from_error(&at, &self.target, self.gains_array(), self.beta0);
         feasibility::polar(
             &self.directions,
             self.omega,
@@ -304,6 +318,10 @@ impl ControlledSystem for Declared {
             [g22, g23],
             [x2, x3],
         )?;
+        let (u1, u2) = match rescaled {
+            Some(rescaled) => small_error::combine(rescaled.factor, u2, steering, drift),
+            None => (u1, u2),
+        };
         feasibility::control(u1, u2, h1_g11, gamma_dbeta)
     }
 }

@@ -1,10 +1,12 @@
-//! A trajectory as CSV: a header row, then one row of plain numbers per sample, read
-//! as is by pandas' `read_csv` and MATLAB's `readtable`.
+//! A trajectory as CSV: a header row, then one row of plain numbers per sample (in
+//! scientific notation where tiny or huge, every digit kept), read as is by pandas'
+//! `read_csv` and MATLAB's `readtable`.
 
 use std::fmt::Write as _;
 
 use controller_core::hybrid::Mode;
 use controller_core::simulate::Trajectory;
+use controller_core::Readable;
 
 /// The header row: time, ξ, x = ξ − ξd, the inputs, α, β, ρα and the hybrid mode.
 pub const HEADER: &str = "t,xi1,xi2,xi3,x1,x2,x3,u1,u2,alpha,beta,rho_alpha,mode";
@@ -29,9 +31,7 @@ pub fn csv(trajectory: &Trajectory) -> String {
             Some(Mode::Polar) => "polar",
             Some(Mode::Local) => "local",
         };
-        let _ = writeln!(
-            text,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{mode}",
+        let row = [
             s.t,
             s.xi[0],
             s.xi[1],
@@ -43,8 +43,12 @@ pub fn csv(trajectory: &Trajectory) -> String {
             s.control.u2,
             s.alpha,
             s.beta,
-            s.rho_alpha
-        );
+            s.rho_alpha,
+        ];
+        for value in row {
+            let _ = write!(text, "{},", Readable(value));
+        }
+        let _ = writeln!(text, "{mode}");
     }
     text
 }

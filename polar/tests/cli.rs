@@ -975,7 +975,8 @@ fn every_bad_value_is_a_usage_error_naming_its_flag() {
             "--limit-omega",
         ),
         (
-            vec!["park", "--from", "0,0,0", "--to", "0,0,0", "--out", out],
+            // the goal's position with another heading: ρα = 0, x1 ≠ 0
+            vec!["park", "--from", "0,0,0", "--to", "0,0,0.5", "--out", out],
             "--from",
         ),
         (

@@ -54,8 +54,8 @@ pub(crate) struct Args {
 const PARKED: f64 = 1e-3;
 
 /// The most steps a drive may record: every step of 1 ms (or of the hold's substep) is
-/// kept, 10⁴ s of them about half a gigabyte.
-const MAX_STEPS: f64 = 1e7;
+/// kept, 2·10⁴ s of them about a gigabyte.
+const MAX_STEPS: f64 = 2e7;
 
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     bound_the_drive(args.horizon, args.sample_period)?;
@@ -187,11 +187,16 @@ fn limit_flag(message: String) -> Failure {
 fn csv(parking: &Parking) -> String {
     let mut text = String::from("t,x,y,theta,v,omega\n");
     for s in &parking.steps {
-        let _ = writeln!(
-            text,
-            "{},{},{},{},{},{}",
-            s.t, s.pose.x, s.pose.y, s.pose.theta, s.velocity.v, s.velocity.omega
-        );
+        let row = [
+            s.t,
+            s.pose.x,
+            s.pose.y,
+            s.pose.theta,
+            s.velocity.v,
+            s.velocity.omega,
+        ];
+        let row: Vec<String> = row.map(|v| Readable(v).to_string()).to_vec();
+        let _ = writeln!(text, "{}", row.join(","));
     }
     text
 }
