@@ -22,7 +22,7 @@ use crate::error::{BuildError, CheckError, Diagnostic, ReadError};
 ///
 /// Text that is not a declaration, or a declaration the macro would reject.
 pub fn parse(text: &str, origin: &str) -> Result<Interpreter, ReadError> {
-    read(text, origin, Interpreter::new)
+    crate::nesting::on_deep_stack(|| read(text, origin, Interpreter::new))
 }
 
 /// The declaration in `text` exported as C99 (`polar export --lang c`): `<name>.h` and
@@ -32,7 +32,7 @@ pub fn parse(text: &str, origin: &str) -> Result<Interpreter, ReadError> {
 ///
 /// As [`parse`].
 pub fn export_c(text: &str, origin: &str) -> Result<controller_codegen::CExport, ReadError> {
-    read(text, origin, controller_codegen::export_c)
+    crate::nesting::on_deep_stack(|| read(text, origin, controller_codegen::export_c))
 }
 
 /// `text` as tokens, given to `stage`; its errors at `origin:line:column`.
@@ -50,7 +50,9 @@ fn read<T>(
             message,
         }
     };
-    if let Some(diagnostic) = crate::nesting::too_deep(text, origin) {
+    let unreadable =
+        crate::nesting::unbalanced(text, origin).or_else(|| crate::nesting::too_deep(text, origin));
+    if let Some(diagnostic) = unreadable {
         return Err(ReadError::Tokens(diagnostic));
     }
     let tokens: proc_macro2::TokenStream =

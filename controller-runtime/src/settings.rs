@@ -119,7 +119,7 @@ impl RunSettings {
         Work {
             interval: (Every, every, Some(Self::DEFAULT.every)),
             what: "samples",
-            bound: (self.max_samples, MaxSamples),
+            bound: (self.max_samples, MaxSamples, Self::MAX_SAMPLES),
         }
         .check(horizon)?;
         let hold = match self.sample_period {
@@ -129,7 +129,7 @@ impl RunSettings {
                 Work {
                     interval: (SamplePeriod, period, None),
                     what: "sampling instants",
-                    bound: (self.max_steps, MaxSteps),
+                    bound: (self.max_steps, MaxSteps, Self::MAX_STEPS),
                 }
                 .check(horizon)?;
                 Some(Hold::new(period).map_err(|e| SettingError::new(SamplePeriod, e)))
@@ -170,7 +170,7 @@ impl RunSettings {
                 Work {
                     interval: (Dt, dt, Some(Self::DEFAULT.dt)),
                     what: "steps",
-                    bound: (self.max_steps, MaxSteps),
+                    bound: (self.max_steps, MaxSteps, Self::MAX_STEPS),
                 }
                 .check(horizon)?;
                 Integrator::Rk4 { dt }
@@ -304,19 +304,29 @@ struct Work {
     interval: (Setting, f64, Option<f64>),
     /// What the pieces are, plural.
     what: &'static str,
-    /// The most pieces, and the setting that raises it.
-    bound: (f64, Setting),
+    /// The most pieces, the setting that raises it, and its default.
+    bound: (f64, Setting, f64),
 }
 
 impl Work {
     fn check(&self, horizon: f64) -> Result<(), SettingError> {
         let (setting, interval, default) = self.interval;
-        let (bound, raised_by) = self.bound;
+        let (bound, raised_by, default_bound) = self.bound;
         let count = horizon / interval;
         if count <= bound {
             return Ok(());
         }
         let what = self.what;
+        // a bound lowered below what the run needs: the bound was what was given
+        if bound != default_bound {
+            return Err(SettingError::new(
+                raised_by,
+                format!(
+                    "{} is fewer than the {count:.3e} {what} the run asks for",
+                    Readable(bound)
+                ),
+            ));
+        }
         let (setting, message) = match default {
             Some(default) if default == interval => (
                 Setting::Horizon,

@@ -89,7 +89,7 @@ def test_a_bad_target_is_an_error():
 @pytest.mark.parametrize("nested", ["(" * 3000 + "1" + ")" * 3000, "-" * 20000 + "xi1", "sin(" * 3000 + "xi1" + ")" * 3000])
 def test_text_nested_too_deep_raises_instead_of_killing_the_interpreter(nested):
     text = "struct A { state: [xi1, xi2, xi3], g1: [%s, 0, 0] }" % nested
-    with pytest.raises(pc.DeclarationError, match=r"<spec>:1:\d+: .* nested deeper than 100 levels"):
+    with pytest.raises(pc.DeclarationError, match=r"<spec>:1:\d+: .* nested deeper than 2500 levels"):
         pc.System.from_spec(text, [3.0, 2.0, 4.0])
 
 
@@ -118,3 +118,18 @@ def test_a_declaration_without_a_check_block_cannot_be_checked():
     system = pc.System.from_spec(PARAMETRISED, TARGET, params={"b": 1.0})
     with pytest.raises(pc.DeclarationError, match="no `check` block"):
         system.check()
+
+
+def test_nesting_two_thousand_deep_is_read():
+    text = (
+        "struct Deep { state: [xi1, xi2, xi3], g1: [1, 0, 0], g2: [0, 1, xi1 + 0.001 * %sxi1%s], "
+        "gamma: |a, b| tan(b) - tan(a), omega: (-PI / 2, PI / 2) }" % ("sin(" * 2000, ")" * 2000)
+    )
+    system = pc.System.from_spec(text, TARGET)
+    u1, u2 = system.control([1.0, 4.0, 6.0])
+    assert math.isfinite(u1) and math.isfinite(u2)
+
+
+def test_a_truncated_declaration_names_the_bracket_left_open():
+    with pytest.raises(pc.DeclarationError, match=r"<spec>:3:9: unclosed `\[` opened here"):
+        pc.System.from_spec("struct Cut {\n    state: [xi1, xi2, xi3],\n    g1: [1, 0, 0", TARGET)

@@ -128,3 +128,16 @@ def test_an_infeasible_start_raises_control_error(system_a, system_b):
         system_a.simulate([1.0, 2.0, 4.0])
     with pytest.raises(pc.ControlError, match="eq. 70"):
         system_b.simulate([-1.0, 4.0, 6.0])
+
+
+@pytest.mark.parametrize("make", [lambda: pc.SystemA(TARGET), lambda: pc.System.from_spec(spec_text("system_b.polar"), TARGET)], ids=["A", "spec-B"])
+def test_a_run_of_ten_thousand_seconds_stays_finite_at_the_target(make):
+    run = make().simulate(XI0_OMEGA, horizon=1e4, every=100.0)
+    assert run.stopped is None
+    assert np.isfinite(run.u).all()
+    assert np.abs(run.x[-1]).max() < 1e-12, run.x[-1]
+
+
+def test_the_law_is_zero_at_the_equilibrium(system_a):
+    assert system_a.control(TARGET) == (0.0, 0.0)
+    assert system_a.control_from_error([0.0, 0.0, 0.0]) == (0.0, 0.0)

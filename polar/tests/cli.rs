@@ -1022,3 +1022,30 @@ fn a_goal_not_reached_by_the_horizon_misses_the_aim() {
         stderr(&output)
     );
 }
+
+#[test]
+fn a_truncated_declaration_names_the_bracket_left_open() {
+    let dir = scratch("truncated");
+    let spec = dir.join("cut.polar");
+    std::fs::write(
+        &spec,
+        "struct Cut {\n    state: [xi1, xi2, xi3],\n    g1: [1, 0, 0",
+    )
+    .unwrap();
+    let path = spec.to_str().unwrap();
+    for command in ["check", "simulate"] {
+        let mut args = vec![command, "--spec", path];
+        if command == "simulate" {
+            args.extend(["--xi0", "1,4,6"]);
+        }
+        let output = polar(&args);
+        assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
+        assert!(
+            stderr(&output).contains(&format!(
+                "{path}:3:9: unclosed `[` opened here: the text ends before its `]`"
+            )),
+            "{}",
+            stderr(&output)
+        );
+    }
+}

@@ -162,8 +162,28 @@ fn text_nested_too_deep_is_an_error_at_its_token_not_a_crash() {
         let message = error.to_string();
         assert!(message.starts_with("deep.polar:1:"), "{message}");
         assert!(
-            message.contains("nested deeper than 100 levels"),
+            message.contains("nested deeper than 2500 levels"),
             "{message}"
         );
+    }
+}
+
+#[test]
+fn nesting_two_thousand_deep_is_read_and_its_law_evaluated() {
+    // on a test thread's 2 MB stack: the reading runs on a stack of its own
+    let deep = |open: &str, close: &str| {
+        format!(
+            "struct Deep {{ state: [xi1, xi2, xi3], g1: [1, 0, 0], \
+             g2: [0, 1, xi1 + 0.001 * {}xi1{}], gamma: |a, b| tan(b) - tan(a), \
+             omega: (-PI / 2, PI / 2) }}",
+            open.repeat(2000),
+            close.repeat(2000)
+        )
+    };
+    for text in [deep("(", ")"), deep("sin(", ")"), deep("-", "")] {
+        let law = declared::parse(&text, "deep.polar").expect("2000 levels are read");
+        let system = Declared::new(law, [3.0, 2.0, 4.0], Gains::PAPER).unwrap();
+        let control = system.control(&[1.0, 4.0, 6.0]).unwrap();
+        assert!(control.u1.is_finite() && control.u2.is_finite());
     }
 }

@@ -179,14 +179,16 @@ fn config_code(header: &str, error: &ConfigError) -> i32 {
     code(header, what)
 }
 
-/// 10⁴ states: most drawn around `target`, the rest where the law is undefined or
-/// extreme — NaN and infinite components, the target's (ξ2, ξ3), x2 = 0, ξ1 = 0 and
-/// huge components.
+/// 10⁴ states: most drawn around `target`, the target itself, the rest where the law is
+/// undefined or extreme — NaN and infinite components, the target's (ξ2, ξ3), x2 = 0,
+/// ξ1 = 0 and huge components.
 fn states(target: [f64; 3], seed: u64) -> Vec<[f64; 3]> {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut states: Vec<[f64; 3]> = (0..9_000)
         .map(|_| target.map(|t| t + rng.random_range(-4.0..4.0)))
         .collect();
+    // the equilibrium itself, where the law is u = 0
+    states.push(target);
     let specials = [
         f64::NAN,
         f64::INFINITY,
@@ -307,6 +309,8 @@ fn system_a_in_c_is_the_generated_rust() {
             );
         }
         assert!(seen.contains(&0));
+        let (_, at_target) = run(&compiled, &init_line(TARGET, gains, &[]), &[TARGET]);
+        assert_eq!(at_target, [(0, [0.0, 0.0])], "the law at the equilibrium");
     }
 }
 
