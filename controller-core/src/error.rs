@@ -3,7 +3,7 @@
 use core::fmt;
 
 use crate::angle::Omega;
-use crate::readable::Readable;
+use controller_number::Readable;
 
 /// Why a controller could not be built.
 #[derive(Clone, Copy, Debug, PartialEq)]

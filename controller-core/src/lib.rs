@@ -52,7 +52,6 @@ mod gains;
 pub mod hybrid;
 pub mod linear;
 pub mod math;
-mod readable;
 #[cfg(feature = "std")]
 pub mod simulate;
 pub mod small_error;
@@ -65,9 +64,9 @@ pub use controller_number as number;
 pub use nalgebra;
 
 pub use control::{Control, Limits, Polar};
+pub use controller_number::Readable;
 pub use enclosed::{AngleQuantities, Enclosed, StateQuantities};
 pub use error::{ConfigError, ControlError};
 pub use gains::Gains;
-pub use readable::Readable;
 pub use system::{ControlledSystem, PolarSystem};
 pub use vectors::PolarSystemExt;

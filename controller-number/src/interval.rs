@@ -47,7 +47,7 @@ use core::f64::consts::FRAC_PI_2;
 use core::fmt;
 use core::ops::{Add, Div, Mul, Neg, Sub};
 
-use crate::Number;
+use crate::{Number, Readable};
 
 /// An enclosure `[lo, hi]` of a value over a box, with whether it is continuous there
 /// (see the module documentation). The bounds are behind [`lo`](Interval::lo) and
@@ -225,7 +225,7 @@ impl Interval {
 
 impl fmt::Display for Interval {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "[{}, {}]", self.lo, self.hi)
+        write!(f, "[{}, {}]", Readable(self.lo), Readable(self.hi))
     }
 }
 

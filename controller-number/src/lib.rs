@@ -28,11 +28,13 @@
 mod dual;
 mod float;
 mod interval;
+mod readable;
 mod support;
 
 pub use dual::Dual;
 pub use float::powi;
 pub use interval::Interval;
+pub use readable::Readable;
 pub use support::Support;
 
 use core::ops::{Add, Div, Mul, Neg, Sub};

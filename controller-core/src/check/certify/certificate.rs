@@ -3,7 +3,7 @@
 
 use super::quantity::Rule;
 use super::search::Cell;
-use crate::number::Interval;
+use crate::number::{Interval, Readable};
 
 /// Every proved condition of one system.
 #[derive(Clone, Debug, PartialEq)]
@@ -116,7 +116,7 @@ impl BoxEntry {
             .lo
             .iter()
             .zip(&self.hi)
-            .map(|(lo, hi)| format!("[{lo:e}, {hi:e}]"))
+            .map(|(lo, hi)| format!("[{}, {}]", Readable(*lo), Readable(*hi)))
             .collect();
         sides.join(" × ")
     }

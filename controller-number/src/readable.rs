@@ -6,7 +6,7 @@ use core::fmt;
 /// otherwise, so that a subnormal prints as `1.96e-163`, not as 300 digits.
 ///
 /// ```
-/// use controller_core::Readable;
+/// use controller_number::Readable;
 ///
 /// assert_eq!(Readable(0.25).to_string(), "0.25");
 /// assert_eq!(Readable(-1.5e-300).to_string(), "-1.5e-300");

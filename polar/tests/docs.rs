@@ -1,0 +1,12 @@
+//! The documents' command blocks run: every `console` block of the README and docs/*.md
+//! is a transcript — `$ polar …` lines, their output with `...` (lines) and `[..]` (within
+//! a line) elided, `? N` for an exit code other than 0 — run in the document's directory
+//! against this build's `polar`, its output compared.
+
+#[test]
+fn the_documents_command_blocks_run_as_shown() {
+    trycmd::TestCases::new()
+        .register_bin("polar", trycmd::cargo::cargo_bin("polar"))
+        .case("../README.md")
+        .case("../docs/*.md");
+}
