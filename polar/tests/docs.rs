@@ -6,7 +6,10 @@
 #[test]
 fn the_documents_command_blocks_run_as_shown() {
     trycmd::TestCases::new()
-        .register_bin("polar", std::path::PathBuf::from(env!("CARGO_BIN_EXE_polar")))
+        .register_bin(
+            "polar",
+            std::path::PathBuf::from(env!("CARGO_BIN_EXE_polar")),
+        )
         .case("../README.md")
         .case("../docs/*.md");
 }
