@@ -21,6 +21,13 @@ fn stderr(output: &Output) -> String {
 }
 
 /// A fresh directory for one test's files.
+/// The command exited with `code`, its stderr holding `fragment`.
+fn assert_exit(output: &Output, code: i32, fragment: &str) {
+    let text = stderr(output);
+    assert_eq!(output.status.code(), Some(code), "{text}");
+    assert!(text.contains(fragment), "no `{fragment}` in: {text}");
+}
+
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("polar-cli-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -619,12 +626,7 @@ fn a_run_that_stops_early_exits_with_1() {
     let output = polar(&[
         "simulate", "--system", "b", "--xi0", "1,4,6", "--noise", "2", "--seed", "1",
     ]);
-    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
-    assert!(
-        stderr(&output).contains("the run stopped early"),
-        "{}",
-        stderr(&output)
-    );
+    assert_exit(&output, 1, "the run stopped early");
 }
 
 #[test]
@@ -1015,12 +1017,7 @@ fn a_goal_not_reached_by_the_horizon_misses_the_aim() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
-    assert!(
-        stderr(&output).contains("not within 1e-3 of the goal by the horizon"),
-        "{}",
-        stderr(&output)
-    );
+    assert_exit(&output, 1, "not within 1e-3 of the goal by the horizon");
 }
 
 #[test]
@@ -1039,13 +1036,8 @@ fn a_truncated_declaration_names_the_bracket_left_open() {
             args.extend(["--xi0", "1,4,6"]);
         }
         let output = polar(&args);
-        assert_eq!(output.status.code(), Some(3), "{}", stderr(&output));
-        assert!(
-            stderr(&output).contains(&format!(
-                "{path}:3:9: unclosed `[` opened here: the text ends before its `]`"
-            )),
-            "{}",
-            stderr(&output)
-        );
+        let expected =
+            format!("{path}:3:9: unclosed `[` opened here: the text ends before its `]`");
+        assert_exit(&output, 3, &expected);
     }
 }
