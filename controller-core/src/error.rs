@@ -10,7 +10,8 @@ use controller_number::Readable;
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(tag = "kind", rename_all = "snake_case"))]
 pub enum ConfigError {
-    /// A gain that must be positive and finite is not.
+    /// A gain outside [`crate::Gains::RANGE`] (not positive, not finite, or so small or
+    /// large that the law overflows).
     Gain {
         /// `k1`, `k2` or `c`.
         name: &'static str,
@@ -70,7 +71,7 @@ impl fmt::Display for ConfigError {
             ConfigError::Gain { name, value } => {
                 write!(
                     f,
-                    "{name} must be positive and finite, got {}",
+                    "{name} must be positive, in [1e-100, 1e100], got {}",
                     Readable(*value)
                 )
             }

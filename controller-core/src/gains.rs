@@ -36,10 +36,15 @@ impl Gains {
         c: 0.5,
     };
 
-    /// Checks `k1, k2, c > 0` and finite, and `m` odd.
+    /// The range a gain must lie in: the law multiplies and divides by them (k2/c in
+    /// (31), k2²/c in (46)), so a gain far outside it overflows the control itself.
+    pub const RANGE: (f64, f64) = (1e-100, 1e100);
+
+    /// Checks `k1, k2, c` in [`Self::RANGE`] (positive and finite), and `m` odd.
     pub fn validate(&self) -> Result<(), ConfigError> {
+        let (lo, hi) = Self::RANGE;
         for (name, value) in [("k1", self.k1), ("k2", self.k2), ("c", self.c)] {
-            if !(value.is_finite() && value > 0.0) {
+            if !(lo..=hi).contains(&value) {
                 return Err(ConfigError::Gain { name, value });
             }
         }
@@ -69,28 +74,28 @@ mod tests {
                     k1: 0.0,
                     ..Gains::PAPER
                 },
-                "k1 must be positive and finite, got 0",
+                "k1 must be positive, in [1e-100, 1e100], got 0",
             ),
             (
                 Gains {
                     k2: -1.0,
                     ..Gains::PAPER
                 },
-                "k2 must be positive and finite, got -1",
+                "k2 must be positive, in [1e-100, 1e100], got -1",
             ),
             (
                 Gains {
                     c: f64::NAN,
                     ..Gains::PAPER
                 },
-                "c must be positive and finite, got NaN",
+                "c must be positive, in [1e-100, 1e100], got NaN",
             ),
             (
                 Gains {
                     k1: f64::INFINITY,
                     ..Gains::PAPER
                 },
-                "k1 must be positive and finite, got inf",
+                "k1 must be positive, in [1e-100, 1e100], got inf",
             ),
             (
                 Gains {

@@ -124,7 +124,8 @@ KEYWORDS = [
 ]
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# derandomized: CI sees the same examples every run
+@settings(max_examples=150, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(keyword=st.sampled_from(KEYWORDS), value=BAD_VALUES)
 def test_any_value_of_any_keyword_runs_or_is_refused_by_name(keyword, value):
     started = time.monotonic()
@@ -143,7 +144,7 @@ def test_any_value_of_any_keyword_runs_or_is_refused_by_name(keyword, value):
     assert time.monotonic() - started < 20, f"{keyword}={value!r} took too long"
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, derandomize=True)
 @given(name=st.sampled_from(["k1", "k2", "m", "c"]), value=BAD_VALUES)
 def test_any_gain_builds_a_controller_or_is_refused_by_name(name, value):
     try:

@@ -84,7 +84,12 @@ fn command(case: usize, value: &str) -> (Vec<String>, &'static str) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 150, ..ProptestConfig::default() })]
+    // a fixed seed: CI sees the same cases every run
+    #![proptest_config(ProptestConfig {
+        cases: 150,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(2012),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn a_bad_value_ends_with_a_documented_code_naming_its_flag(

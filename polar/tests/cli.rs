@@ -582,7 +582,7 @@ fn a_negative_number_is_a_value_answered_by_its_own_check() {
     let output = polar(&["simulate", "--system", "a", "--xi0", "1,4,6", "--k1", "-1"]);
     assert!(!output.status.success());
     assert!(
-        stderr(&output).contains("k1 must be positive and finite, got -1"),
+        stderr(&output).contains("k1 must be positive, in [1e-100, 1e100], got -1"),
         "{}",
         stderr(&output)
     );
@@ -967,7 +967,7 @@ fn every_bad_value_is_a_usage_error_naming_its_flag() {
         (park(&["--horizon", "0"]), "--horizon"),
         (park(&["--horizon", "1e9"]), "--horizon"),
         (park(&["--sample-period", "0"]), "--sample-period"),
-        (park(&["--sample-period", "1e-12"]), "--horizon"),
+        (park(&["--sample-period", "1e-12"]), "--sample-period"),
         (
             park(&["--limit-v", "-1", "--limit-omega", "1"]),
             "--limit-v",

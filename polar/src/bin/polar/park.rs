@@ -164,9 +164,16 @@ pub(crate) fn bound_the_drive(horizon: f64, sample_period: Option<f64>) -> Resul
     }
     let steps = horizon / step;
     if steps > MAX_STEPS {
+        // the flag that made the count: a sampling period shorter than the step, or the
+        // horizon
+        let culprit = if step < STEP {
+            "--sample-period"
+        } else {
+            "--horizon"
+        };
         return Err(Failure::Usage(format!(
-            "--horizon {} s at steps of {} s asks for {steps:.3e} recorded steps, more than \
-             the bound {MAX_STEPS:e}",
+            "{culprit}: a horizon of {} s at steps of {} s asks for {steps:.3e} recorded \
+             steps, more than the bound {MAX_STEPS:e}",
             Readable(horizon),
             Readable(step)
         )));

@@ -20,6 +20,9 @@ use polar::sweep::{
 
 use crate::args::{CoordinatesName, Vector3};
 
+/// The widest half-width of the plane's ξ axes.
+const MAX_SPAN: f64 = 1e6;
+
 /// The most goal checks (horizon / 0.1 s) one run of the sweep may record.
 const MAX_SAMPLES_PER_RUN: f64 = 1e7;
 
@@ -182,6 +185,13 @@ fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), Failure> {
         )));
     }
     let half_width = positive("span", args.span)?;
+    if half_width > MAX_SPAN {
+        return Err(Failure::Usage(format!(
+            "--span {} is wider than the bound {MAX_SPAN:e}: the plane's axes and heat maps \
+             need a span they can divide",
+            Readable(half_width)
+        )));
+    }
     let plane = match args.plane {
         PlaneName::Xi1Alpha => Plane::Xi1Alpha {
             half_width,
