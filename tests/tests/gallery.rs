@@ -53,7 +53,7 @@ const BROKEN: [(&str, &str, &str); 19] = [
     (
         "broken_a9",
         "a9_gamma_partials_bounded",
-        "A9 violated: undecided within the budget of 20000 enclosures: gamma_dalpha ∈ [-inf, inf] on the box [0e0,",
+        "A9 violated: undecided within the budget of 20000 enclosures: gamma_dalpha ∈ [-inf, inf] on the box [0,",
     ),
     (
         "broken_a9_pole",
@@ -103,7 +103,7 @@ const BROKEN: [(&str, &str, &str); 19] = [
     (
         "broken_a4_params",
         "a4_g2_depends_on_x1",
-        "g_star_dxi1_norm ∈ [0, 0.",
+        "g_star_dxi1_norm ∈ [0, 5e-324]",
     ),
 ];
 
