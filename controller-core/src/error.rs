@@ -18,6 +18,17 @@ pub enum ConfigError {
         /// The value given.
         value: f64,
     },
+    /// Gains tuned for ω0 and ζ (eqs. 45, 46) that fall outside [`crate::Gains::RANGE`].
+    Tuned {
+        /// The natural frequency asked for.
+        omega0: f64,
+        /// The damping asked for.
+        zeta: f64,
+        /// k1 = 2ζω0.
+        k1: f64,
+        /// c = (k2/ω0)².
+        c: f64,
+    },
     /// `m` must be odd (`m = 2k + 1`, so cos^m keeps the sign of cos) and fit an `i32`.
     Exponent {
         /// The value given.
@@ -75,6 +86,20 @@ impl fmt::Display for ConfigError {
                     Readable(*value)
                 )
             }
+            ConfigError::Tuned {
+                omega0,
+                zeta,
+                k1,
+                c,
+            } => write!(
+                f,
+                "omega0 = {} and zeta = {} give k1 = 2ζω0 = {} and c = (k2/ω0)² = {}: a gain \
+                 outside [1e-100, 1e100]",
+                Readable(*omega0),
+                Readable(*zeta),
+                Readable(*k1),
+                Readable(*c)
+            ),
             ConfigError::Exponent { m } => {
                 write!(f, "m must be odd (m = 2k + 1) and below 2³¹, got {m}")
             }

@@ -90,8 +90,15 @@ pub fn tune(omega0: f64, zeta: f64, k2: f64, m: u32) -> Result<Gains, ConfigErro
         m,
         c: (k2 / omega0) * (k2 / omega0),
     };
-    gains.validate()?;
-    Ok(gains)
+    match gains.validate() {
+        Err(ConfigError::Gain { name, .. }) if name != "k2" => Err(ConfigError::Tuned {
+            omega0,
+            zeta,
+            k1: gains.k1,
+            c: gains.c,
+        }),
+        other => other.map(|()| gains),
+    }
 }
 
 /// The eigenvalues of a 2×2 matrix, the one with the larger real part first.
@@ -237,6 +244,23 @@ mod tests {
         assert_eq!((plus.re, minus.re), (2.0, -2.0));
         let [a, b] = eigenvalues(&Matrix2::zeros());
         assert_eq!((a.re, a.im, b.re, b.im), (0.0, 0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn a_frequency_whose_gains_overflow_is_refused_by_its_own_name() {
+        for (omega0, zeta) in [(1e-60, 1.0), (1e308, 1.0), (1.0, 1e200)] {
+            let error = tune(omega0, zeta, 1.0, 3).expect_err("out of range");
+            assert!(matches!(error, ConfigError::Tuned { .. }), "{error}");
+            assert!(error.to_string().starts_with("omega0 = "), "{error}");
+        }
+        assert!(matches!(
+            tune(-1.0, 1.0, 1.0, 3),
+            Err(ConfigError::Gain { name: "omega0", .. })
+        ));
+        assert!(matches!(
+            tune(1.0, 1.0, 0.0, 3),
+            Err(ConfigError::Gain { name: "k2", .. })
+        ));
     }
 
     #[test]

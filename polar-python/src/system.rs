@@ -5,6 +5,7 @@ use controller_core::simulate::Coordinates;
 use controller_core::{ControlError, ControlledSystem, Gains, PolarSystem};
 use controller_runtime::declared::{self, Declared};
 use controller_runtime::settings::{Method, RunSettings};
+use controller_runtime::BuildError;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -483,11 +484,11 @@ impl System {
 fn param_values(dict: &Bound<'_, PyDict>) -> PyResult<Vec<(String, f64)>> {
     dict.iter()
         .map(|(name, value)| {
-            let name: String = name
-                .extract()
-                .map_err(|_| PyTypeError::new_err("params' keys must be parameter names (str)"))?;
+            let name: String = name.extract().map_err(|_| {
+                PyTypeError::new_err("params must have parameter names (str) as keys")
+            })?;
             let value: f64 = value.extract().map_err(|_| {
-                PyTypeError::new_err(format!("the parameter `{name}` must be a number"))
+                PyTypeError::new_err(format!("params: the parameter `{name}` must be a number"))
             })?;
             Ok((name, value))
         })
@@ -508,7 +509,10 @@ fn declare(
         .map(|(name, value)| (name.as_str(), *value))
         .collect();
     law.bind_params(&params).map_err(|e| {
-        errors::DeclarationError::new_err(format!("{e} (give it in params={{...}})"))
+        errors::DeclarationError::new_err(format!("params: {e} (give it in params={{...}})"))
     })?;
-    Declared::new(law, target, gains).map_err(errors::config)
+    Declared::new(law, target, gains).map_err(|error| match error {
+        BuildError::NonFiniteParameter { .. } => errors::config(format!("params: {error}")),
+        other => errors::config(other),
+    })
 }

@@ -20,6 +20,9 @@ use polar::sweep::{
 
 use crate::args::{CoordinatesName, Vector3};
 
+/// The most threads a sweep may start.
+const MAX_JOBS: usize = 256;
+
 /// The widest half-width of the plane's ξ axes.
 const MAX_SPAN: f64 = 1e6;
 
@@ -165,6 +168,12 @@ fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), Failure> {
             )))
         }
     };
+    if args.jobs.is_some_and(|jobs| jobs.get() > MAX_JOBS) {
+        return Err(Failure::Usage(format!(
+            "--jobs must be at most {MAX_JOBS}, got {}",
+            args.jobs.map_or(0, NonZeroUsize::get)
+        )));
+    }
     if args.resolution == 0 {
         return Err(Failure::Usage("--resolution must be at least 1".to_owned()));
     }
