@@ -53,9 +53,9 @@ pub(crate) struct Args {
 /// The tolerance on the pose error that counts as parked.
 const PARKED: f64 = 1e-3;
 
-/// The most steps a drive may record: every step of 1 ms (or of the hold's substep) is
-/// kept, 2·10⁴ s of them about a gigabyte.
-const MAX_STEPS: f64 = 2e7;
+/// The most steps a drive may take: 10⁴ s at 1 ms, about 10 s of work; under limits or
+/// a hold every step is kept, half a gigabyte of them.
+const MAX_STEPS: f64 = 1e7;
 
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     bound_the_drive(args.horizon, args.sample_period)?;

@@ -82,8 +82,10 @@ pub(crate) struct Args {
     /// Output directory for the heat maps, the per-cell CSVs and sweep.json.
     #[arg(long, default_value = "sweep")]
     out: PathBuf,
-    /// The most cells (resolution²) a sweep may have: each is a run, and each is kept.
-    #[arg(long, value_name = "N", default_value_t = 1e6)]
+    /// The most cells (resolution²) a sweep may have: each is a run of every system and
+    /// law, and each is kept (1e5, ten times the default grid, is about a minute of
+    /// work on two cores).
+    #[arg(long, value_name = "N", default_value_t = 1e5)]
     max_cells: f64,
     /// Simulate on N threads (default: one per core).
     #[arg(long, value_name = "N")]
