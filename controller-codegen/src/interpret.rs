@@ -49,6 +49,9 @@ pub struct Interpreter {
     error_polar: Tape,
     /// From x, ξd, the gains and cos^m: u1, u2, h1 g11, ∂γ/∂β.
     error_law: Tape,
+    /// The same and u1's parts S, D, for an x* rescaled into range
+    /// (`controller_core::small_error`).
+    rescaled_error_law: Tape,
     /// u1, u2 from ξ, ξd, the gains, β0, cos^m(β − α) and the polar coordinates.
     law: Tape,
     /// β0 from ξd.
@@ -131,7 +134,8 @@ impl Interpreter {
             fields: Tape::new(arena, &fields),
             angles: Tape::new(arena, &angles),
             error_polar: Tape::new(arena, &law.from_error.polar),
-            error_law: Tape::new(
+            error_law: Tape::new(arena, &law.from_error.law),
+            rescaled_error_law: Tape::new(
                 arena,
                 &[law.from_error.law.as_slice(), &law.small_error].concat(),
             ),
@@ -332,22 +336,45 @@ impl Interpreter {
     }
 
     /// From the error x = ξ − ξd itself, with no cancellation: `[ρα, ρβ, cos(β − α), x2,
-    /// x3, g22, g23, u1, u2, h1 g11, ∂γ/∂β, S, D]`, unchecked (see
-    /// [`control`](Self::control)); u1 = S − D u2 (`controller_core::small_error`).
+    /// x3, g22, g23, u1, u2, h1 g11, ∂γ/∂β]`, unchecked (see [`control`](Self::control)).
     pub fn control_from_error(
         &self,
         x: &[f64; 3],
         target: &[f64; 3],
         gains: [f64; 4],
         beta0: f64,
+    ) -> [f64; 11] {
+        self.from_error(&self.error_law, x, target, gains, beta0)
+    }
+
+    /// [`control_from_error`](Self::control_from_error) at an x* rescaled into range,
+    /// with u1's parts S and D last (u1 = S − D u2, `controller_core::small_error`).
+    pub fn control_from_rescaled_error(
+        &self,
+        x: &[f64; 3],
+        target: &[f64; 3],
+        gains: [f64; 4],
+        beta0: f64,
     ) -> [f64; 13] {
+        self.from_error(&self.rescaled_error_law, x, target, gains, beta0)
+    }
+
+    /// The polar stage at x, then `law`'s roots: `N` values in all.
+    fn from_error<const N: usize>(
+        &self,
+        law: &Tape,
+        x: &[f64; 3],
+        target: &[f64; 3],
+        gains: [f64; 4],
+        beta0: f64,
+    ) -> [f64; N] {
         let mut env = self.environment(&[0.0; 3], target, gains, beta0);
         for (slot, value) in self.slots.error.iter().zip(x) {
             env[*slot] = *value;
         }
         let polar = self.error_polar.eval(&env);
         env[self.slots.cos_m] = polar[2].powi(gains[2] as i32);
-        let law = self.error_law.eval(&env);
+        let law = law.eval(&env);
         core::array::from_fn(|i| if i < 7 { polar[i] } else { law[i - 7] })
     }
 

@@ -3,6 +3,7 @@
 use core::fmt;
 
 use crate::angle::Omega;
+use crate::Gains;
 use controller_number::Readable;
 
 /// Why a controller could not be built.
@@ -82,7 +83,9 @@ impl fmt::Display for ConfigError {
             ConfigError::Gain { name, value } => {
                 write!(
                     f,
-                    "{name} must be positive, in [1e-100, 1e100], got {}",
+                    "{name} must be positive, in [{:e}, {:e}], got {}",
+                    Gains::RANGE.0,
+                    Gains::RANGE.1,
                     Readable(*value)
                 )
             }
@@ -94,11 +97,13 @@ impl fmt::Display for ConfigError {
             } => write!(
                 f,
                 "omega0 = {} and zeta = {} give k1 = 2ζω0 = {} and c = (k2/ω0)² = {}: a gain \
-                 outside [1e-100, 1e100]",
+                 outside [{:e}, {:e}]",
                 Readable(*omega0),
                 Readable(*zeta),
                 Readable(*k1),
-                Readable(*c)
+                Readable(*c),
+                Gains::RANGE.0,
+                Gains::RANGE.1
             ),
             ConfigError::Exponent { m } => {
                 write!(f, "m must be odd (m = 2k + 1) and below 2³¹, got {m}")

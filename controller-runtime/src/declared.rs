@@ -308,11 +308,26 @@ impl ControlledSystem for Declared {
             let xi = [0, 1, 2].map(|i| x[i] + self.target[i]);
             return hybrid::local_law(self.gains.k1, self.g1(&xi)[0], x[0]);
         }
-        let rescaled = small_error::rescale(x);
-        let at = rescaled.map_or(*x, |rescaled| rescaled.x);
-        let [rho_alpha, _, _, x2, x3, g22, g23, u1, u2, h1_g11, gamma_dbeta, steering, drift] =
-            self.law
-                .control_from_error(&at, &self.target, self.gains_array(), self.beta0);
+        let (target, gains) = (&self.target, self.gains_array());
+        let (polar, (u1, u2), [h1_g11, gamma_dbeta]) = match small_error::rescale(x) {
+            None => {
+                let [rho_alpha, _, _, x2, x3, g22, g23, u1, u2, h1_g11, gamma_dbeta] =
+                    self.law.control_from_error(x, target, gains, self.beta0);
+                (
+                    [rho_alpha, g22, g23, x2, x3],
+                    (u1, u2),
+                    [h1_g11, gamma_dbeta],
+                )
+            }
+            Some(rescaled) => {
+                let [rho_alpha, _, _, x2, x3, g22, g23, _, u2, h1_g11, gamma_dbeta, s, d] = self
+                    .law
+                    .control_from_rescaled_error(&rescaled.x, target, gains, self.beta0);
+                let u = small_error::combine(rescaled.factor, u2, s, d);
+                ([rho_alpha, g22, g23, x2, x3], u, [h1_g11, gamma_dbeta])
+            }
+        };
+        let [rho_alpha, g22, g23, x2, x3] = polar;
         feasibility::polar(
             &self.directions,
             self.omega,
@@ -320,10 +335,6 @@ impl ControlledSystem for Declared {
             [g22, g23],
             [x2, x3],
         )?;
-        let (u1, u2) = match rescaled {
-            Some(rescaled) => small_error::combine(rescaled.factor, u2, steering, drift),
-            None => (u1, u2),
-        };
         feasibility::control(u1, u2, h1_g11, gamma_dbeta)
     }
 }

@@ -145,9 +145,10 @@ impl RunSettings {
                     .filter(|(interval, _)| interval.is_finite())
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((interval, setting)) = shortest.filter(|(i, _)| dt > *i) {
-                    let (dt, interval) = (Readable(dt), Readable(interval));
                     // the default step refused: what was given is the short interval
-                    return Err(if dt == Readable(Self::DEFAULT.dt) {
+                    let default_step = dt == Self::DEFAULT.dt;
+                    let (dt, interval) = (Readable(dt), Readable(interval));
+                    return Err(if default_step {
                         SettingError::new(
                             setting,
                             format!(
@@ -281,9 +282,10 @@ fn within_horizon(
     if interval <= horizon {
         return Ok(());
     }
+    let at_default = default == Some(interval);
     let (interval, horizon) = (Readable(interval), Readable(horizon));
     Err(match default {
-        Some(default) if Readable(default) == interval => SettingError::new(
+        Some(_) if at_default => SettingError::new(
             Setting::Horizon,
             format!(
                 "{horizon} s is shorter than {} = {interval} s",
