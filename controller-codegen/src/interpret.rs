@@ -344,7 +344,7 @@ impl Interpreter {
         gains: [f64; 4],
         beta0: f64,
     ) -> [f64; 11] {
-        self.from_error(&self.error_law, x, target, gains, beta0)
+        self.eval_from_error(&self.error_law, x, target, gains, beta0)
     }
 
     /// [`control_from_error`](Self::control_from_error) at an x* rescaled into range,
@@ -356,11 +356,11 @@ impl Interpreter {
         gains: [f64; 4],
         beta0: f64,
     ) -> [f64; 13] {
-        self.from_error(&self.rescaled_error_law, x, target, gains, beta0)
+        self.eval_from_error(&self.rescaled_error_law, x, target, gains, beta0)
     }
 
     /// The polar stage at x, then `law`'s roots: `N` values in all.
-    fn from_error<const N: usize>(
+    fn eval_from_error<const N: usize>(
         &self,
         law: &Tape,
         x: &[f64; 3],
