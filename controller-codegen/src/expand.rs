@@ -114,14 +114,9 @@ pub(crate) fn items(
         impl ::controller_core::PolarSystem for #name {
             fn omega(&self) -> ::controller_core::angle::Omega { Self::OMEGA }
             fn beta0(&self) -> f64 { self.beta0 }
-            fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] { #name::lie_bracket(self, xi) }
-            fn h1(&self, xi: &[f64; 3]) -> f64 { #name::h1(self, xi) }
-            fn h2(&self, xi: &[f64; 3]) -> f64 { #name::h2(self, xi) }
-            fn gamma(&self, alpha: f64, beta: f64) -> f64 { #name::gamma(self, alpha, beta) }
-            fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 { #name::gamma_dalpha(self, alpha, beta) }
-            fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 { #name::gamma_dbeta(self, alpha, beta) }
-            fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 { #name::sin_over_gamma(self, alpha, beta) }
             fn polar(&self, xi: &[f64; 3]) -> ::controller_core::Polar { #name::polar(self, xi) }
+            fn derived(&self, xi: &[f64; 3]) -> ::controller_core::Derived { #name::derived(self, xi) }
+            fn design(&self, alpha: f64, beta: f64) -> ::controller_core::Design { #name::design(self, alpha, beta) }
         }
     }
 }
@@ -598,7 +593,6 @@ fn accessors(law: &Derivation, name: &Ident) -> TokenStream {
             .collect();
         quote!(#(let #names: f64 = #out;)* [#(#names),*])
     };
-    let single = |mut out: Vec<TokenStream>| out.remove(0);
     let params_accessor = (!system.params.is_empty()).then(|| {
         let ty = params_name(name);
         quote! {
@@ -619,18 +613,26 @@ fn accessors(law: &Derivation, name: &Ident) -> TokenStream {
         quote!([#g11, 0.0, 0.0])
     });
     let g2 = state(&system.g2, &array);
-    let lie_bracket = state(&parts.lie_bracket, &array);
-    let h1 = state(&[parts.h1], &single);
-    let h2 = state(&[parts.h2], &single);
-    let angle_fn = |name: &str, root: ExprId, doc: &str| angle_function(law, name, root, doc);
-    let gamma = angle_fn("gamma", system.gamma, "The design function γ(α, β).");
-    let gamma_dalpha = angle_fn("gamma_dalpha", parts.gamma_dalpha, "∂γ/∂α.");
-    let gamma_dbeta = angle_fn("gamma_dbeta", parts.gamma_dbeta, "∂γ/∂β.");
-    let sin_over_gamma = angle_fn(
-        "sin_over_gamma",
-        parts.sin_over_gamma,
-        "sin(β − α)/γ(α, β), continued by its limit across γ = 0 (assumption A8).",
+    let derived = state(
+        &[
+            parts.h1,
+            parts.h2,
+            parts.lie_bracket[0],
+            parts.lie_bracket[1],
+            parts.lie_bracket[2],
+        ],
+        &|out| {
+            // bound first: an array literal of long expressions trips `possible_missing_comma`
+            let names = ["h1", "h2", "bracket_1", "bracket_2", "bracket_3"]
+                .map(|name| Ident::new(name, Span::mixed_site()));
+            let [h1, h2, b1, b2, b3] = &names;
+            quote! {
+                #(let #names: f64 = #out;)*
+                ::controller_core::Derived { h1: #h1, h2: #h2, lie_bracket: [#b1, #b2, #b3] }
+            }
+        },
     );
+    let design = design_function(law);
     quote! {
         /// The polar coordinates ρα, α, ρβ, β of the state `xi` (eqs. 6–11).
         pub fn polar(&self, #xi: &[f64; 3]) -> ::controller_core::Polar { #polar }
@@ -638,13 +640,10 @@ fn accessors(law: &Derivation, name: &Ident) -> TokenStream {
         pub fn g1(&self, #xi: &[f64; 3]) -> [f64; 3] { #g1 }
         /// The vector field g2 at ξ.
         pub fn g2(&self, #xi: &[f64; 3]) -> [f64; 3] { #g2 }
-        /// The Lie bracket [g1, g2] = (∂g2/∂ξ) g1 − (∂g1/∂ξ) g2 at ξ: with g1, g2 it
-        /// spans R³ where h1 ≠ 0 (det[g1, g2, [g1, g2]] = g11² ρβ² h1).
-        pub fn lie_bracket(&self, #xi: &[f64; 3]) -> [f64; 3] { #lie_bracket }
-        /// h1 (eq. 14) at ξ.
-        pub fn h1(&self, #xi: &[f64; 3]) -> f64 { #h1 }
-        /// h2 (eq. 15) at ξ.
-        pub fn h2(&self, #xi: &[f64; 3]) -> f64 { #h2 }
+        /// h1 (eq. 14), h2 (eq. 15) and the Lie bracket [g1, g2] = (∂g2/∂ξ) g1 − (∂g1/∂ξ) g2
+        /// at ξ: with g1, g2 the bracket spans R³ where h1 ≠ 0 (det[g1, g2, [g1, g2]] =
+        /// g11² ρβ² h1).
+        pub fn derived(&self, #xi: &[f64; 3]) -> ::controller_core::Derived { #derived }
         /// The target ξd.
         pub fn target(&self) -> [f64; 3] { self.target }
         /// The gains.
@@ -652,26 +651,38 @@ fn accessors(law: &Derivation, name: &Ident) -> TokenStream {
         /// β0 = arg g*2(ξd).
         pub fn beta0(&self) -> f64 { self.beta0 }
         #params_accessor
-        #gamma
-        #gamma_dalpha
-        #gamma_dbeta
-        #sin_over_gamma
+        #design
     }
 }
 
-/// A method of the two angles computing `root`.
-fn angle_function(law: &Derivation, name: &str, root: ExprId, doc: &str) -> TokenStream {
+/// `design(alpha, beta)`: γ, ∂γ/∂α, ∂γ/∂β and s/γ, one straight-line body.
+fn design_function(law: &Derivation) -> TokenStream {
     let (alpha, beta) = (local("alpha"), local("beta"));
     let mut inputs = vec![
         (law.system.alpha, alpha.clone(), None),
         (law.system.beta, beta.clone(), None),
     ];
     inputs.extend(physical_parameters(law, &quote!(self.params)));
-    let inputs = Inputs(inputs);
-    let code = body(law, &inputs, &[root], |mut out| out.remove(0));
-    let name = Ident::new(name, Span::call_site());
+    let parts = &law.parts;
+    let roots = [
+        law.system.gamma,
+        parts.gamma_dalpha,
+        parts.gamma_dbeta,
+        parts.sin_over_gamma,
+    ];
+    let code = body(law, &Inputs(inputs), &roots, |out| {
+        let [gamma, dalpha, dbeta, sin_over_gamma] =
+            <[TokenStream; 4]>::try_from(out).expect("four outputs");
+        quote!(::controller_core::Design {
+            gamma: #gamma,
+            gamma_dalpha: #dalpha,
+            gamma_dbeta: #dbeta,
+            sin_over_gamma: #sin_over_gamma,
+        })
+    });
     quote! {
-        #[doc = #doc]
-        pub fn #name(&self, #alpha: f64, #beta: f64) -> f64 { #code }
+        /// The design function γ(α, β), its partials ∂γ/∂α and ∂γ/∂β, and
+        /// sin(β − α)/γ(α, β) continued by its limit across γ = 0 (assumption A8).
+        pub fn design(&self, #alpha: f64, #beta: f64) -> ::controller_core::Design { #code }
     }
 }

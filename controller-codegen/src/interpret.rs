@@ -2,9 +2,12 @@
 //! without generating code: for exploring a system without recompiling, and as the
 //! baseline the generated code is measured against.
 
-use controller_core::angle::Omega;
+use controller_core::angle::{Directions, Omega};
 use controller_core::number::Number;
-use controller_core::{AngleQuantities, StateQuantities};
+use controller_core::{
+    feasibility, AngleQuantities, Control, ControlError, Derived, Design, Gains, Polar,
+    StateQuantities,
+};
 use controller_symbolic::{ExprId, Tape};
 use proc_macro2::TokenStream;
 
@@ -21,6 +24,7 @@ pub type Ranges = [(f64, f64); 3];
 ///
 /// ```
 /// use controller_codegen::interpret::Interpreter;
+/// use controller_core::{angle::Directions, Gains};
 ///
 /// let law = Interpreter::new(
 ///     "pub struct A { state: [xi1, xi2, xi3], g1: [1, 0, 0], g2: [0, 1, xi1],
@@ -30,30 +34,31 @@ pub type Ranges = [(f64, f64); 3];
 /// )?;
 /// let target = [3.0, 2.0, 4.0];
 /// let beta0 = law.beta0(&target);
-/// let [u1, u2] = law.control(&[1.0, 4.0, 6.0], &target, [3.0, 1.0, 3.0, 0.5], beta0);
-/// assert!(u1.is_finite() && u2.is_finite());
-/// # Ok::<(), syn::Error>(())
+/// let values = law.control(&[1.0, 4.0, 6.0], &target, &Gains::PAPER, beta0);
+/// let u = values.checked(&Directions::of(&law.omega()), law.omega())?;
+/// assert!(u.u1.is_finite() && u.u2.is_finite());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub struct Interpreter {
     /// The declared struct's name.
     name: String,
-    /// ρα, α, ρβ, β, cos(β − α) from ξ and ξd.
+    /// ρα, α, ρβ, β from ξ and ξd.
     polar: Tape,
-    /// g11, g21, g22, g23, h1, h2 and the values the checks test, h1 g11 and ∂γ/∂β,
-    /// from ξ.
+    /// g11, g2, h1, h2 and the Lie bracket from ξ.
     fields: Tape,
     /// γ, ∂γ/∂α, ∂γ/∂β and s/γ from α and β.
-    angles: Tape,
-    /// From the error x and ξd: ρα, ρβ, cos(β − α), x2, x3, g22, g23 (the polar stage of
-    /// `control_from_error`).
+    design: Tape,
+    /// `control`'s polar stage from ξ and ξd: ρα, ρβ, cos(β − α), x2, x3, g22, g23.
+    state_polar: Tape,
+    /// `control`'s law from ξ, ξd, the gains, β0 and cos^m: u1, u2, h1 g11, ∂γ/∂β.
+    state_law: Tape,
+    /// The same polar stage from the error x and ξd (`control_from_error`).
     error_polar: Tape,
-    /// From x, ξd, the gains and cos^m: u1, u2, h1 g11, ∂γ/∂β.
+    /// The same law from x.
     error_law: Tape,
     /// The same and u1's parts S, D, for an x* rescaled into range
     /// (`controller_core::small_error`).
     rescaled_error_law: Tape,
-    /// u1, u2 from ξ, ξd, the gains, β0, cos^m(β − α) and the polar coordinates.
-    law: Tape,
     /// β0 from ξd.
     beta0: Tape,
     /// The state quantities of the certified conditions, from ξ (over any number type).
@@ -99,28 +104,16 @@ impl Interpreter {
         let arena = &law.system.arena;
         let parts = &law.parts;
         let slot = |id: ExprId| arena.as_var(id).expect("a variable").index();
-        let polar = [
-            parts.rho_alpha,
-            parts.alpha,
-            parts.rho_beta,
-            parts.beta,
-            parts.cos_beta_alpha,
-        ];
         let system = &law.system;
+        let polar = [parts.rho_alpha, parts.alpha, parts.rho_beta, parts.beta];
         let fields = [
-            system.g11,
-            system.g2[0],
-            system.g2[1],
-            system.g2[2],
-            parts.h1,
-            parts.h2,
-            law.control.h1_g11,
-            law.control.gamma_dbeta_at_state,
-            parts.lie_bracket[0],
-            parts.lie_bracket[1],
-            parts.lie_bracket[2],
-        ];
-        let angles = [
+            [system.g11].as_slice(),
+            &system.g2,
+            &[parts.h1, parts.h2],
+            &parts.lie_bracket,
+        ]
+        .concat();
+        let design = [
             system.gamma,
             parts.gamma_dalpha,
             parts.gamma_dbeta,
@@ -132,14 +125,15 @@ impl Interpreter {
             bounded_angles: Tape::new(arena, &law.bounded_angle_roots()),
             polar: Tape::new(arena, &polar),
             fields: Tape::new(arena, &fields),
-            angles: Tape::new(arena, &angles),
+            design: Tape::new(arena, &design),
+            state_polar: Tape::new(arena, &law.from_state.polar),
+            state_law: Tape::new(arena, &law.from_state.law),
             error_polar: Tape::new(arena, &law.from_error.polar),
             error_law: Tape::new(arena, &law.from_error.law),
             rescaled_error_law: Tape::new(
                 arena,
                 &[law.from_error.law.as_slice(), &law.small_error].concat(),
             ),
-            law: Tape::new(arena, &[law.control.u1, law.control.u2]),
             beta0: Tape::new(arena, &[parts.beta0_at_target]),
             slots: Slots {
                 state: law.system.state.map(slot),
@@ -256,22 +250,35 @@ impl Interpreter {
         self.beta0.eval(&env)[0]
     }
 
-    /// `[g11, g21, g22, g23, h1, h2, h1 g11, ∂γ/∂β, [g1, g2]]` at ξ (∂γ/∂β at ξ's
-    /// angles) for the target ξd.
-    pub fn fields(&self, xi: &[f64; 3], target: &[f64; 3]) -> [f64; 11] {
+    /// The vector fields and the [`Derived`] quantities at ξ (the target does not enter
+    /// them; the parameters as bound).
+    pub fn fields(&self, xi: &[f64; 3]) -> Fields {
         let out = self
             .fields
-            .eval(&self.environment(xi, target, [0.0; 4], 0.0));
-        core::array::from_fn(|i| out[i])
+            .eval(&self.environment(xi, &[0.0; 3], &Gains::PAPER, 0.0));
+        Fields {
+            g1: [out[0], 0.0, 0.0],
+            g2: [out[1], out[2], out[3]],
+            derived: Derived {
+                h1: out[4],
+                h2: out[5],
+                lie_bracket: [out[6], out[7], out[8]],
+            },
+        }
     }
 
-    /// `[γ, ∂γ/∂α, ∂γ/∂β, s/γ]` at the angles α, β.
-    pub fn angles(&self, alpha: f64, beta: f64) -> [f64; 4] {
+    /// γ, its partials and s/γ at the angles α, β.
+    pub fn design(&self, alpha: f64, beta: f64) -> Design {
         let mut env = self.with_params();
         env[self.slots.alpha] = alpha;
         env[self.slots.beta] = beta;
-        let out = self.angles.eval(&env);
-        core::array::from_fn(|i| out[i])
+        let out = self.design.eval(&env);
+        Design {
+            gamma: out[0],
+            gamma_dalpha: out[1],
+            gamma_dbeta: out[2],
+            sin_over_gamma: out[3],
+        }
     }
 
     /// The quantities of the certified conditions at ξ, over any number type (the
@@ -311,87 +318,101 @@ impl Interpreter {
         self.with_params().into_iter().map(N::constant).collect()
     }
 
-    /// The polar coordinates `[ρα, α, ρβ, β]` of ξ.
-    pub fn polar(&self, xi: &[f64; 3], target: &[f64; 3]) -> [f64; 4] {
+    /// The polar coordinates of ξ (eqs. 6–11) about the target ξd.
+    pub fn polar(&self, xi: &[f64; 3], target: &[f64; 3]) -> Polar {
         let out = self
             .polar
-            .eval(&self.environment(xi, target, [0.0; 4], 0.0));
-        [out[0], out[1], out[2], out[3]]
+            .eval(&self.environment(xi, target, &Gains::PAPER, 0.0));
+        Polar {
+            rho_alpha: out[0],
+            alpha: out[1],
+            rho_beta: out[2],
+            beta: out[3],
+        }
     }
 
-    /// `[u1, u2]` at ξ for the target ξd, the gains `[k1, k2, m, c]` and β0, unchecked:
-    /// the caller checks feasibility (the generated code's checks are not interpreted).
+    /// The law at ξ for the target ξd, the gains and β0, with what the generated
+    /// `control` checks before it returns it, unchecked: [`LawValues::checked`] checks.
     pub fn control(
         &self,
         xi: &[f64; 3],
         target: &[f64; 3],
-        gains: [f64; 4],
+        gains: &Gains,
         beta0: f64,
-    ) -> [f64; 2] {
-        let mut env = self.environment(xi, target, gains, beta0);
-        let cos_beta_alpha = self.polar.eval(&env)[4];
-        env[self.slots.cos_m] = cos_beta_alpha.powi(gains[2] as i32);
-        let out = self.law.eval(&env);
-        [out[0], out[1]]
+    ) -> LawValues {
+        let env = self.environment(xi, target, gains, beta0);
+        let (polar, law) = self.eval_method(&self.state_polar, &self.state_law, env, gains);
+        LawValues::new(&polar, &law)
     }
 
-    /// From the error x = ξ − ξd itself, with no cancellation: `[ρα, ρβ, cos(β − α), x2,
-    /// x3, g22, g23, u1, u2, h1 g11, ∂γ/∂β]`, unchecked (see [`control`](Self::control)).
+    /// The same from the error x = ξ − ξd itself, with no cancellation.
     pub fn control_from_error(
         &self,
         x: &[f64; 3],
         target: &[f64; 3],
-        gains: [f64; 4],
+        gains: &Gains,
         beta0: f64,
-    ) -> [f64; 11] {
-        self.eval_from_error(&self.error_law, x, target, gains, beta0)
+    ) -> LawValues {
+        let env = self.error_environment(x, target, gains, beta0);
+        let (polar, law) = self.eval_method(&self.error_polar, &self.error_law, env, gains);
+        LawValues::new(&polar, &law)
     }
 
     /// [`control_from_error`](Self::control_from_error) at an x* rescaled into range,
-    /// with u1's parts S and D last (u1 = S − D u2, `controller_core::small_error`).
+    /// with u1's parts S and D (u1 = S − D u2, `controller_core::small_error`).
     pub fn control_from_rescaled_error(
         &self,
         x: &[f64; 3],
         target: &[f64; 3],
-        gains: [f64; 4],
+        gains: &Gains,
         beta0: f64,
-    ) -> [f64; 13] {
-        self.eval_from_error(&self.rescaled_error_law, x, target, gains, beta0)
+    ) -> RescaledLaw {
+        let env = self.error_environment(x, target, gains, beta0);
+        let (polar, law) =
+            self.eval_method(&self.error_polar, &self.rescaled_error_law, env, gains);
+        RescaledLaw {
+            values: LawValues::new(&polar, &law),
+            steering: law[4],
+            drift: law[5],
+        }
     }
 
-    /// The polar stage at x, then `law`'s roots: `N` values in all.
-    fn eval_from_error<const N: usize>(
+    /// A control method's two stages: its polar stage, cos^m(β − α), then its law.
+    fn eval_method(
         &self,
+        polar: &Tape,
         law: &Tape,
+        mut env: Vec<f64>,
+        gains: &Gains,
+    ) -> (Vec<f64>, Vec<f64>) {
+        let polar = polar.eval(&env);
+        env[self.slots.cos_m] = polar[2].powi(gains.m as i32);
+        let law = law.eval(&env);
+        (polar, law)
+    }
+
+    /// The environment of the law at the error x.
+    fn error_environment(
+        &self,
         x: &[f64; 3],
         target: &[f64; 3],
-        gains: [f64; 4],
+        gains: &Gains,
         beta0: f64,
-    ) -> [f64; N] {
+    ) -> Vec<f64> {
         let mut env = self.environment(&[0.0; 3], target, gains, beta0);
         for (slot, value) in self.slots.error.iter().zip(x) {
             env[*slot] = *value;
         }
-        let polar = self.error_polar.eval(&env);
-        env[self.slots.cos_m] = polar[2].powi(gains[2] as i32);
-        let law = law.eval(&env);
-        core::array::from_fn(|i| if i < 7 { polar[i] } else { law[i - 7] })
+        env
     }
 
-    fn environment(
-        &self,
-        xi: &[f64; 3],
-        target: &[f64; 3],
-        gains: [f64; 4],
-        beta0: f64,
-    ) -> Vec<f64> {
+    fn environment(&self, xi: &[f64; 3], target: &[f64; 3], gains: &Gains, beta0: f64) -> Vec<f64> {
         let mut env = self.with_params();
         for i in 0..3 {
             env[self.slots.state[i]] = xi[i];
             env[self.slots.target[i]] = target[i];
         }
-        let [k1, k2, _, c] = gains;
-        for (slot, value) in self.slots.gains.iter().zip([k1, k2, c]) {
+        for (slot, value) in self.slots.gains.iter().zip([gains.k1, gains.k2, gains.c]) {
             env[*slot] = value;
         }
         env[self.slots.beta0] = beta0;
@@ -406,4 +427,90 @@ impl Interpreter {
         }
         env
     }
+}
+
+/// The vector fields g1 = [g11, 0, 0], g2 and the [`Derived`] quantities at one ξ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fields {
+    /// g1(ξ).
+    pub g1: [f64; 3],
+    /// g2(ξ).
+    pub g2: [f64; 3],
+    /// h1, h2 and the Lie bracket at ξ.
+    pub derived: Derived,
+}
+
+/// What a control method computes, by name: the values its feasibility checks test and
+/// the law u1 (31), u2 (27), before the checks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LawValues {
+    /// ρα.
+    pub rho_alpha: f64,
+    /// g*2 = (g22, g23), whose argument is β.
+    pub g_star2: [f64; 2],
+    /// x* = (x2, x3), whose argument is α.
+    pub x_star: [f64; 2],
+    /// u1 (eq. 31).
+    pub u1: f64,
+    /// u2 (eq. 27).
+    pub u2: f64,
+    /// h1 g11, the gain of u1 in β̇ (eq. 13).
+    pub h1_g11: f64,
+    /// ∂γ/∂β at the state's angles.
+    pub gamma_dbeta: f64,
+}
+
+impl LawValues {
+    /// From a method's polar stage `[ρα, ρβ, cos(β − α), x2, x3, g22, g23]` and law
+    /// `[u1, u2, h1 g11, ∂γ/∂β, ..]`.
+    fn new(polar: &[f64], law: &[f64]) -> Self {
+        LawValues {
+            rho_alpha: polar[0],
+            x_star: [polar[3], polar[4]],
+            g_star2: [polar[5], polar[6]],
+            u1: law[0],
+            u2: law[1],
+            h1_g11: law[2],
+            gamma_dbeta: law[3],
+        }
+    }
+
+    /// From the outputs of the compiled control program, in
+    /// [`CONTROL_OUTPUTS`](crate::program::CONTROL_OUTPUTS)'s order.
+    pub fn from_program(
+        [rho_alpha, g22, g23, x2, x3, u1, u2, h1_g11, gamma_dbeta]: [f64; 9],
+    ) -> Self {
+        LawValues {
+            rho_alpha,
+            g_star2: [g22, g23],
+            x_star: [x2, x3],
+            u1,
+            u2,
+            h1_g11,
+            gamma_dbeta,
+        }
+    }
+
+    /// The checks of the generated `control`, in its order, then the control.
+    ///
+    /// # Errors
+    ///
+    /// ρα = 0, β ∉ Ω, α in neither Ω nor Ω′, h1 g11 = 0, ∂γ/∂β = 0 or a non-finite
+    /// control.
+    pub fn checked(&self, directions: &Directions, omega: Omega) -> Result<Control, ControlError> {
+        feasibility::polar(directions, omega, self.rho_alpha, self.g_star2, self.x_star)?;
+        feasibility::control(self.u1, self.u2, self.h1_g11, self.gamma_dbeta)
+    }
+}
+
+/// The law at a rescaled error: its values and u1's parts, u1 = S − D u2
+/// (`controller_core::small_error`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RescaledLaw {
+    /// The law's values at the rescaled x.
+    pub values: LawValues,
+    /// S, the steering part of u1.
+    pub steering: f64,
+    /// D, the factor of u2 in u1.
+    pub drift: f64,
 }

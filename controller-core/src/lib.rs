@@ -68,5 +68,5 @@ pub use controller_number::Readable;
 pub use enclosed::{AngleQuantities, Enclosed, StateQuantities};
 pub use error::{ConfigError, ControlError};
 pub use gains::Gains;
-pub use system::{ControlledSystem, PolarSystem};
+pub use system::{ControlledSystem, Derived, Design, PolarSystem};
 pub use vectors::PolarSystemExt;

@@ -157,15 +157,10 @@ pub fn angle_dynamics<S: PolarSystem>(system: &S, alpha: f64, beta: f64) -> [f64
     let beta0 = system.beta0();
     let s = math::sin(beta - alpha);
     let cos_m = math::powi(math::cos(beta - alpha), m as i32);
-    let gamma = system.gamma(alpha, beta);
-    let gamma0 = system.gamma(alpha, beta0);
-    let coupling = k2 * s * cos_m * system.gamma_dalpha(alpha, beta);
-    let singular = k2 / c
-        * system.sin_over_gamma(alpha, beta)
-        * gamma0
-        * system.gamma_dalpha(alpha, beta0)
-        * cos_m;
-    let beta_rate = (-k1 * gamma + coupling + singular) / system.gamma_dbeta(alpha, beta);
+    let (at, at_beta0) = (system.design(alpha, beta), system.design(alpha, beta0));
+    let coupling = k2 * s * cos_m * at.gamma_dalpha;
+    let singular = k2 / c * at.sin_over_gamma * at_beta0.gamma * at_beta0.gamma_dalpha * cos_m;
+    let beta_rate = (-k1 * at.gamma + coupling + singular) / at.gamma_dbeta;
     [-k2 * s * cos_m, beta_rate]
 }
 

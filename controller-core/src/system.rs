@@ -39,9 +39,36 @@ pub trait ControlledSystem {
     }
 }
 
+/// What the paper derives from g1 and g2 at a state ξ: h1, h2 and the Lie bracket.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Derived {
+    /// h1 = (g22 ∂g23/∂x1 − g23 ∂g22/∂x1) / ρβ² (eq. 14).
+    pub h1: f64,
+    /// h2 = g*2ᵀ J (∂g*2/∂x*) g*2 / ρβ² (eq. 15).
+    pub h2: f64,
+    /// The Lie bracket [g1, g2] = (∂g2/∂ξ) g1 − (∂g1/∂ξ) g2; with g1 and g2 it spans R³
+    /// exactly where h1 ≠ 0 (det[g1, g2, [g1, g2]] = g11² ρβ² h1).
+    pub lie_bracket: [f64; 3],
+}
+
+/// The design function γ and what the law takes from it, at one (α, β).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Design {
+    /// γ(α, β).
+    pub gamma: f64,
+    /// ∂γ/∂α.
+    pub gamma_dalpha: f64,
+    /// ∂γ/∂β.
+    pub gamma_dbeta: f64,
+    /// sin(β − α) / γ(α, β), finite across its removable singularity on α = β and
+    /// α = β ⊕ π (where it takes its limit, see assumption A8).
+    pub sin_over_gamma: f64,
+}
+
 /// A [`ControlledSystem`] with its derived polar-representation controller laid open:
 /// what the assumption checks and the linearisation need on top of simulation — Ω, β0,
-/// h1, h2, the Lie bracket, γ and its partials, s/γ and the polar coordinates.
+/// the polar coordinates, the [`Derived`] quantities at a state and the [`Design`]
+/// function at a pair of angles.
 pub trait PolarSystem: ControlledSystem {
     /// The design interval Ω of β.
     fn omega(&self) -> Omega;
@@ -49,29 +76,12 @@ pub trait PolarSystem: ControlledSystem {
     /// β0 = arg g*2 at the target (x = 0).
     fn beta0(&self) -> f64;
 
-    /// The Lie bracket [g1, g2] = (∂g2/∂ξ) g1 − (∂g1/∂ξ) g2, derived symbolically; with
-    /// g1 and g2 it spans R³ exactly where h1 ≠ 0 (det[g1, g2, [g1, g2]] = g11² ρβ² h1).
-    fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3];
-
-    /// h1 = (g22 ∂g23/∂x1 − g23 ∂g22/∂x1) / ρβ² (eq. 14).
-    fn h1(&self, xi: &[f64; 3]) -> f64;
-
-    /// h2 = g*2ᵀ J (∂g*2/∂x*) g*2 / ρβ² (eq. 15).
-    fn h2(&self, xi: &[f64; 3]) -> f64;
-
-    /// The design function γ(α, β).
-    fn gamma(&self, alpha: f64, beta: f64) -> f64;
-
-    /// ∂γ/∂α.
-    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64;
-
-    /// ∂γ/∂β.
-    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64;
-
-    /// sin(β − α) / γ(α, β), finite across its removable singularity on α = β and
-    /// α = β ⊕ π (where it takes its limit, see assumption A8).
-    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64;
-
     /// The polar coordinates of ξ (eqs. 6–11).
     fn polar(&self, xi: &[f64; 3]) -> Polar;
+
+    /// h1, h2 and the Lie bracket at ξ (eqs. 14, 15).
+    fn derived(&self, xi: &[f64; 3]) -> Derived;
+
+    /// γ, its partials and s/γ at (α, β).
+    fn design(&self, alpha: f64, beta: f64) -> Design;
 }

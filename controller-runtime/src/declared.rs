@@ -3,6 +3,7 @@
 //! explored without recompiling (`polar simulate --spec FILE`).
 
 pub use controller_codegen::interpret::Interpreter;
+use controller_codegen::interpret::LawValues;
 use controller_core::angle::{Directions, Omega};
 use controller_core::check::certify::Certificate;
 use controller_core::check::{run_with_certificate, Condition, Region, Report, Violation};
@@ -10,7 +11,8 @@ use controller_core::number::Number;
 use controller_core::{feasibility, hybrid, small_error};
 use controller_core::{AngleQuantities, Enclosed, StateQuantities};
 use controller_core::{
-    ConfigError, Control, ControlError, ControlledSystem, Gains, Polar, PolarSystem,
+    ConfigError, Control, ControlError, ControlledSystem, Derived, Design, Gains, Polar,
+    PolarSystem,
 };
 
 use crate::error::{BuildError, CheckError, Diagnostic, ReadError};
@@ -201,11 +203,6 @@ impl Declared {
     pub fn is_compiled(&self) -> bool {
         self.compiled.is_some()
     }
-
-    fn gains_array(&self) -> [f64; 4] {
-        let g = self.gains;
-        [g.k1, g.k2, f64::from(g.m), g.c]
-    }
 }
 
 /// A declaration's law compiled by `controller_jit` for one target, gains and parameter
@@ -238,11 +235,11 @@ impl CompiledLaw {
         Some(CompiledLaw { jit })
     }
 
-    /// The program's outputs at `xi`: ρα, g22, g23, x2, x3, u1, u2, h1 g11, ∂γ/∂β.
-    fn run(&self, xi: &[f64; 3]) -> [f64; 9] {
+    /// The program's outputs at `xi`.
+    fn run(&self, xi: &[f64; 3]) -> LawValues {
         let mut outputs = [0.0; 9];
         self.jit.run(xi, &mut outputs);
-        outputs
+        LawValues::from_program(outputs)
     }
 }
 
@@ -260,12 +257,11 @@ impl ControlledSystem for Declared {
     }
 
     fn g1(&self, xi: &[f64; 3]) -> [f64; 3] {
-        [self.law.fields(xi, &self.target)[0], 0.0, 0.0]
+        self.law.fields(xi).g1
     }
 
     fn g2(&self, xi: &[f64; 3]) -> [f64; 3] {
-        let [_, g21, g22, g23, ..] = self.law.fields(xi, &self.target);
-        [g21, g22, g23]
+        self.law.fields(xi).g2
     }
 
     /// The checks of the generated `control`, in its order, and the law, compiled or
@@ -275,25 +271,11 @@ impl ControlledSystem for Declared {
         if xi == &self.target {
             return Ok(Control { u1: 0.0, u2: 0.0 });
         }
-        if let Some(compiled) = &self.compiled {
-            let [rho_alpha, g22, g23, x2, x3, u1, u2, h1_g11, gamma_dbeta] = compiled.run(xi);
-            feasibility::polar(
-                &self.directions,
-                self.omega,
-                rho_alpha,
-                [g22, g23],
-                [x2, x3],
-            )?;
-            return feasibility::control(u1, u2, h1_g11, gamma_dbeta);
-        }
-        let [rho_alpha, ..] = self.law.polar(xi, &self.target);
-        let [_, _, g22, g23, _, _, h1_g11, gamma_dbeta, ..] = self.law.fields(xi, &self.target);
-        let x = [xi[1] - self.target[1], xi[2] - self.target[2]];
-        feasibility::polar(&self.directions, self.omega, rho_alpha, [g22, g23], x)?;
-        let [u1, u2] = self
-            .law
-            .control(xi, &self.target, self.gains_array(), self.beta0);
-        feasibility::control(u1, u2, h1_g11, gamma_dbeta)
+        let values = match &self.compiled {
+            Some(compiled) => compiled.run(xi),
+            None => self.law.control(xi, &self.target, &self.gains, self.beta0),
+        };
+        values.checked(&self.directions, self.omega)
     }
 
     /// As the generated `control_from_error`: the law with ρα and α from x itself, an x*
@@ -308,36 +290,25 @@ impl ControlledSystem for Declared {
             let xi = [0, 1, 2].map(|i| x[i] + self.target[i]);
             return hybrid::local_law(self.gains.k1, self.g1(&xi)[0], x[0]);
         }
-        let (target, gains) = (&self.target, self.gains_array());
-        let (polar, (u1, u2), [h1_g11, gamma_dbeta]) = match small_error::rescale(x) {
-            None => {
-                let [rho_alpha, _, _, x2, x3, g22, g23, u1, u2, h1_g11, gamma_dbeta] =
-                    self.law.control_from_error(x, target, gains, self.beta0);
-                (
-                    [rho_alpha, g22, g23, x2, x3],
-                    (u1, u2),
-                    [h1_g11, gamma_dbeta],
-                )
-            }
+        let (target, gains) = (&self.target, &self.gains);
+        match small_error::rescale(x) {
+            None => self
+                .law
+                .control_from_error(x, target, gains, self.beta0)
+                .checked(&self.directions, self.omega),
             Some(rescaled) => {
-                let [rho_alpha, _, _, x2, x3, g22, g23, _, u2, h1_g11, gamma_dbeta, s, d] = self
-                    .law
-                    .control_from_rescaled_error(&rescaled.x, target, gains, self.beta0);
-                let u = small_error::combine(rescaled.factor, u2, s, d);
-                ([rho_alpha, g22, g23, x2, x3], u, [h1_g11, gamma_dbeta])
+                let law =
+                    self.law
+                        .control_from_rescaled_error(&rescaled.x, target, gains, self.beta0);
+                let mut values = law.values;
+                (values.u1, values.u2) =
+                    small_error::combine(rescaled.factor, values.u2, law.steering, law.drift);
+                values.checked(&self.directions, self.omega)
             }
-        };
-        let [rho_alpha, g22, g23, x2, x3] = polar;
-        feasibility::polar(
-            &self.directions,
-            self.omega,
-            rho_alpha,
-            [g22, g23],
-            [x2, x3],
-        )?;
-        feasibility::control(u1, u2, h1_g11, gamma_dbeta)
+        }
     }
 }
+
 impl Enclosed for Declared {
     fn state_quantities<N: Number>(&self, xi: [N; 3]) -> StateQuantities<N> {
         self.law.state_quantities(xi)
@@ -357,42 +328,15 @@ impl PolarSystem for Declared {
         self.beta0
     }
 
-    fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] {
-        let [.., b1, b2, b3] = self.law.fields(xi, &self.target);
-        [b1, b2, b3]
-    }
-
-    fn h1(&self, xi: &[f64; 3]) -> f64 {
-        self.law.fields(xi, &self.target)[4]
-    }
-
-    fn h2(&self, xi: &[f64; 3]) -> f64 {
-        self.law.fields(xi, &self.target)[5]
-    }
-
-    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
-        self.law.angles(alpha, beta)[0]
-    }
-
-    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
-        self.law.angles(alpha, beta)[1]
-    }
-
-    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
-        self.law.angles(alpha, beta)[2]
-    }
-
-    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
-        self.law.angles(alpha, beta)[3]
-    }
-
     fn polar(&self, xi: &[f64; 3]) -> Polar {
-        let [rho_alpha, alpha, rho_beta, beta] = self.law.polar(xi, &self.target);
-        Polar {
-            rho_alpha,
-            alpha,
-            rho_beta,
-            beta,
-        }
+        self.law.polar(xi, &self.target)
+    }
+
+    fn derived(&self, xi: &[f64; 3]) -> Derived {
+        self.law.fields(xi).derived
+    }
+
+    fn design(&self, alpha: f64, beta: f64) -> Design {
+        self.law.design(alpha, beta)
     }
 }

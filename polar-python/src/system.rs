@@ -263,7 +263,7 @@ impl System {
     fn gamma(&self, alpha: &Bound<'_, PyAny>, beta: &Bound<'_, PyAny>) -> PyResult<f64> {
         let alpha = finite_angle(args::real(alpha, "alpha")?, "alpha")?;
         let beta = finite_angle(args::real(beta, "beta")?, "beta")?;
-        let gamma = with_system!(&self.controller, system => system.gamma(alpha, beta));
+        let gamma = with_system!(&self.controller, system => system.design(alpha, beta).gamma);
         if gamma.is_finite() {
             Ok(gamma)
         } else {

@@ -64,7 +64,6 @@ fn bench_system<S: PolarSystem>(
     let gains = Gains::PAPER;
     let interpreter = Interpreter::new(declaration.parse().unwrap()).unwrap();
     let beta0 = interpreter.beta0(&TARGET);
-    let gains_array = [gains.k1, gains.k2, f64::from(gains.m), gains.c];
     let mut group = c.benchmark_group(format!("control/{name}"));
     group.throughput(Throughput::Elements(states.len() as u64));
     group.bench_function("generated", |b| {
@@ -114,9 +113,7 @@ fn bench_system<S: PolarSystem>(
         b.iter(|| {
             states
                 .iter()
-                .map(|xi| {
-                    black_box(interpreter.control(black_box(xi), &TARGET, gains_array, beta0))[0]
-                })
+                .map(|xi| black_box(interpreter.control(black_box(xi), &TARGET, &gains, beta0)).u1)
                 .sum::<f64>()
         });
     });

@@ -85,11 +85,15 @@ fn the_declared_system_answers_the_assumption_checks_as_the_generated_one() {
     );
     let xi = [1.5, 3.0, 5.5];
     assert_eq!(generated.g2(&xi), declared.g2(&xi));
-    assert_abs_diff_eq!(generated.h1(&xi), declared.h1(&xi), epsilon = 1e-15);
+    assert_abs_diff_eq!(
+        generated.derived(&xi).h1,
+        declared.derived(&xi).h1,
+        epsilon = 1e-15
+    );
     let (alpha, beta) = (0.3, -0.4);
     assert_abs_diff_eq!(
-        generated.gamma_dbeta(alpha, beta),
-        declared.gamma_dbeta(alpha, beta),
+        generated.design(alpha, beta).gamma_dbeta,
+        declared.design(alpha, beta).gamma_dbeta,
         epsilon = 1e-12
     );
     assert!(matches!(

@@ -124,7 +124,7 @@ fn the_closed_loop_reorients_the_body_and_keeps_the_angular_momentum_zero() {
 fn at_l_plus_d_zero_the_controller_answers_a_typed_error() {
     let robot = robot(1.0, 1.0, 0.5);
     // the foot at the hip: h1 = 0, u1 = l̇ no longer turns β, and β = 0 is the end of Ω
-    assert_abs_diff_eq!(robot.h1(&[-0.5, 0.8, -0.3]), 0.0);
+    assert_abs_diff_eq!(robot.derived(&[-0.5, 0.8, -0.3]).h1, 0.0);
     assert!(matches!(
         robot.control(&[-0.5, 0.8, -0.3]),
         Err(ControlError::BetaOutsideOmega { beta, .. }) if beta == 0.0

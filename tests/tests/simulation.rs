@@ -158,26 +158,11 @@ impl PolarSystem for Fenced {
     fn beta0(&self) -> f64 {
         self.0.beta0()
     }
-    fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] {
-        self.0.lie_bracket(xi)
+    fn derived(&self, xi: &[f64; 3]) -> controller_core::Derived {
+        self.0.derived(xi)
     }
-    fn h1(&self, xi: &[f64; 3]) -> f64 {
-        self.0.h1(xi)
-    }
-    fn h2(&self, xi: &[f64; 3]) -> f64 {
-        self.0.h2(xi)
-    }
-    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
-        self.0.gamma(alpha, beta)
-    }
-    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
-        self.0.gamma_dalpha(alpha, beta)
-    }
-    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
-        self.0.gamma_dbeta(alpha, beta)
-    }
-    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
-        self.0.sin_over_gamma(alpha, beta)
+    fn design(&self, alpha: f64, beta: f64) -> controller_core::Design {
+        self.0.design(alpha, beta)
     }
     fn polar(&self, xi: &[f64; 3]) -> controller_core::Polar {
         self.0.polar(xi)

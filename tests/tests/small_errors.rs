@@ -54,16 +54,20 @@ fn law_by_definition(system: &dyn PolarSystem, x: [f64; 3]) -> Control {
     let g2 = system.g2(&xi);
     let (rho_beta, beta) = (g2[1].hypot(g2[2]), g2[2].atan2(g2[1]));
     let (s, cos_m) = ((beta - alpha).sin(), (beta - alpha).cos().powi(m as i32));
-    let (h1, h2, g11) = (system.h1(&xi), system.h2(&xi), system.g1(&xi)[0]);
+    let (h1, h2, g11) = (
+        system.derived(&xi).h1,
+        system.derived(&xi).h2,
+        system.g1(&xi)[0],
+    );
     let beta0 = system.beta0();
-    let gamma = system.gamma(alpha, beta);
-    let gamma0 = system.gamma(alpha, beta0);
+    let gamma = system.design(alpha, beta).gamma;
+    let gamma0 = system.design(alpha, beta0).gamma;
     let steering = -k1 * gamma
-        + k2 * s * cos_m * system.gamma_dalpha(alpha, beta)
-        + k2 / c * (s / gamma) * gamma0 * system.gamma_dalpha(alpha, beta0) * cos_m;
+        + k2 * s * cos_m * system.design(alpha, beta).gamma_dalpha
+        + k2 / c * (s / gamma) * gamma0 * system.design(alpha, beta0).gamma_dalpha * cos_m;
     let compensation = (h2 + h1 * g2[0]) * k2 * (rho_alpha / rho_beta) * cos_m;
     Control {
-        u1: (steering / system.gamma_dbeta(alpha, beta) + compensation) / (h1 * g11),
+        u1: (steering / system.design(alpha, beta).gamma_dbeta + compensation) / (h1 * g11),
         u2: -k2 * cos_m * rho_alpha / rho_beta,
     }
 }

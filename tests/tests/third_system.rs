@@ -37,7 +37,7 @@ fn the_declared_fields_are_state_dependent() {
     let xi = [0.3, 1.2, -0.4];
     assert_abs_diff_eq!(s.g1(&xi)[0], 2.0 + 1.2f64.sin(), epsilon = 1e-15);
     assert!(s.g2(&xi)[0] != 0.0);
-    assert!(s.h2(&xi).abs() > 1e-3, "h2 = {}", s.h2(&xi));
+    assert!(s.derived(&xi).h2.abs() > 1e-3, "h2 = {}", s.derived(&xi).h2);
 }
 
 #[test]
@@ -49,9 +49,14 @@ fn h2_matches_eq_15_by_hand() {
         let (g22, g23) = (1.0 + 0.1 * xi[2] * xi[2], xi[0] + 0.2 * xi[1]);
         let expected = 0.2 * (g22 * g22 - xi[2] * g23 * g23) / (g22 * g22 + g23 * g23);
         assert!(
-            relative_eq!(s.h2(&xi), expected, epsilon = 1e-13, max_relative = 1e-13),
+            relative_eq!(
+                s.derived(&xi).h2,
+                expected,
+                epsilon = 1e-13,
+                max_relative = 1e-13
+            ),
             "{xi:?}: {} vs {expected}",
-            s.h2(&xi)
+            s.derived(&xi).h2
         );
     }
 }

@@ -87,7 +87,11 @@ fn a6_scan<S: PolarSystem>(sys: &S, grid: &AngleGrid, beta: f64) -> Result<f64, 
     let mut scale = 1.0f64;
     for piece in &grid.pieces {
         let zero = diagonal_in(piece.branch, beta);
-        let values: Vec<f64> = piece.alphas.iter().map(|&a| sys.gamma(a, beta)).collect();
+        let values: Vec<f64> = piece
+            .alphas
+            .iter()
+            .map(|&a| sys.design(a, beta).gamma)
+            .collect();
         for (&alpha, &value) in piece.alphas.iter().zip(&values) {
             require_finite(A6, "γ", &[value], At::Angles { alpha, beta })?;
             scale = scale.max(math::abs(value));
@@ -123,7 +127,7 @@ fn a6_no_even_zero<S: PolarSystem>(
     piece: &Piece,
 ) -> Result<(), Violation> {
     let (alphas, betas) = (piece.unwrapped(), &grid.betas);
-    let magnitude = |p: &[f64; 2]| math::abs(sys.gamma(wrap(p[0]), wrap(p[1])));
+    let magnitude = |p: &[f64; 2]| math::abs(sys.design(wrap(p[0]), wrap(p[1])).gamma);
     let values: Vec<Vec<f64>> = betas
         .iter()
         .map(|&b| alphas.iter().map(|&a| magnitude(&[a, b])).collect())
@@ -171,7 +175,7 @@ fn a6_vanishes_at<S: PolarSystem>(
     beta: f64,
     scale: f64,
 ) -> Result<f64, Violation> {
-    let value = math::abs(sys.gamma(alpha, beta));
+    let value = math::abs(sys.design(alpha, beta).gamma);
     if value <= DIAGONAL_TOL * scale {
         return Ok(value);
     }
@@ -212,10 +216,12 @@ pub fn a7_gamma_partials_nonvanishing<S: PolarSystem>(
             bounds: piece_bounds(&grid, piece),
             describe: &describe_angles,
         };
-        let dalpha =
-            quantity("∂γ/∂α").check(|p| sys.gamma_dalpha(wrap(p[0]), wrap(p[1])), &samples)?;
-        let dbeta =
-            quantity("∂γ/∂β").check(|p| sys.gamma_dbeta(wrap(p[0]), wrap(p[1])), &samples)?;
+        let dalpha = quantity("∂γ/∂α").check(
+            |p| sys.design(wrap(p[0]), wrap(p[1])).gamma_dalpha,
+            &samples,
+        )?;
+        let dbeta = quantity("∂γ/∂β")
+            .check(|p| sys.design(wrap(p[0]), wrap(p[1])).gamma_dbeta, &samples)?;
         min_dalpha = min_dalpha.min(dalpha.value);
         min_dbeta = min_dbeta.min(dbeta.value);
     }
@@ -310,11 +316,14 @@ pub fn a8_sin_over_gamma_has_a_nonzero_limit<S: PolarSystem>(
 /// Off the diagonal, `sin_over_gamma` is finite and equals the plain quotient. Returns
 /// its magnitude.
 fn a8_matches_quotient<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Violation> {
-    let (value, at) = (sys.sin_over_gamma(alpha, beta), At::Angles { alpha, beta });
+    let (value, at) = (
+        sys.design(alpha, beta).sin_over_gamma,
+        At::Angles { alpha, beta },
+    );
     require_finite("A8", "sin(β − α)/γ", &[value], at)?;
     let s = math::sin(beta - alpha);
     if math::abs(s) > QUOTIENT_MIN_SIN {
-        let quotient = s / sys.gamma(alpha, beta);
+        let quotient = s / sys.design(alpha, beta).gamma;
         let error = math::abs(value - quotient) / math::abs(quotient);
         if !within(error, QUOTIENT_TOL) {
             let message = format!(
@@ -333,9 +342,12 @@ fn a8_matches_quotient<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result
 /// Returns its magnitude.
 fn a8_limit<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Violation> {
     const A8: &str = "A8";
-    let (value, at) = (sys.sin_over_gamma(alpha, beta), At::Angles { alpha, beta });
+    let (value, at) = (
+        sys.design(alpha, beta).sin_over_gamma,
+        At::Angles { alpha, beta },
+    );
     require_nonvanishing(A8, "|sin(β − α)/γ| on the diagonal", math::abs(value), at)?;
-    let limit = math::cos(beta - alpha) / sys.gamma_dbeta(alpha, beta);
+    let limit = math::cos(beta - alpha) / sys.design(alpha, beta).gamma_dbeta;
     if !within(math::abs(value - limit), LIMIT_TOL * math::abs(limit)) {
         let message = format!(
             "`sin_over_gamma` = {} on the diagonal at {at}, but its limit \
@@ -345,8 +357,12 @@ fn a8_limit<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Viola
         );
         return Err(violation(A8, message));
     }
-    let below = sys.sin_over_gamma(oplus(alpha, -CONTINUITY_OFFSET), beta);
-    let above = sys.sin_over_gamma(oplus(alpha, CONTINUITY_OFFSET), beta);
+    let below = sys
+        .design(oplus(alpha, -CONTINUITY_OFFSET), beta)
+        .sin_over_gamma;
+    let above = sys
+        .design(oplus(alpha, CONTINUITY_OFFSET), beta)
+        .sin_over_gamma;
     let scale = math::abs(value).max(math::abs(below)).max(math::abs(above));
     if !within(math::abs(value - 0.5 * (below + above)), LIMIT_TOL * scale) {
         let message = format!(
@@ -390,11 +406,14 @@ pub fn gamma_partials_match_finite_differences<S: PolarSystem>(
     for beta in grid.beta_values() {
         for alpha in grid.alphas() {
             let at = At::Angles { alpha, beta };
-            let [fd_alpha] = central_difference(|t| [sys.gamma(wrap(t), beta)], alpha, grid.step);
-            let [fd_beta] = central_difference(|t| [sys.gamma(alpha, wrap(t))], beta, grid.step);
-            let error = DALPHA.check(sys.gamma_dalpha(alpha, beta), fd_alpha, at)?;
+            let [fd_alpha] =
+                central_difference(|t| [sys.design(wrap(t), beta).gamma], alpha, grid.step);
+            let [fd_beta] =
+                central_difference(|t| [sys.design(alpha, wrap(t)).gamma], beta, grid.step);
+            let design = sys.design(alpha, beta);
+            let error = DALPHA.check(design.gamma_dalpha, fd_alpha, at)?;
             worst_dalpha = worst_dalpha.max(error);
-            let error = DBETA.check(sys.gamma_dbeta(alpha, beta), fd_beta, at)?;
+            let error = DBETA.check(design.gamma_dbeta, fd_beta, at)?;
             worst_dbeta = worst_dbeta.max(error);
         }
     }

@@ -200,7 +200,10 @@ pub fn lyapunov_identity<S: PolarSystem>(
 ) -> Result<Report, Violation> {
     let gammas = |xi: &[f64; 3]| {
         let p = sys.polar(xi);
-        [sys.gamma(p.alpha, p.beta), sys.gamma(p.alpha, sys.beta0())]
+        [
+            sys.design(p.alpha, p.beta).gamma,
+            sys.design(p.alpha, sys.beta0()).gamma,
+        ]
     };
     let rates = |xi: &[f64; 3], xi_dot: &[f64; 3]| rate_along(gammas, xi, xi_dot);
     lyapunov_with(sys, region, n, rates)
@@ -276,7 +279,10 @@ fn lyapunov_at<S: PolarSystem>(
     let (Gains { k1, c, .. }, beta0) = (sys.gains(), sys.beta0());
     let gammas = |xi: &[f64; 3]| {
         let p = sys.polar(xi);
-        [sys.gamma(p.alpha, p.beta), sys.gamma(p.alpha, beta0)]
+        [
+            sys.design(p.alpha, p.beta).gamma,
+            sys.design(p.alpha, beta0).gamma,
+        ]
     };
     let [gamma, gamma0] = gammas(xi);
     require_finite(NAME, "[γ, γ0]", &[gamma, gamma0], At::Xi(*xi))?;

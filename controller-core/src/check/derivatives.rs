@@ -35,8 +35,9 @@ pub fn h1_h2_match_dual_numbers<S: Enclosed>(
         let b2 = d23[1] * g22 + d23[2] * g23;
         let h2_terms = [g22 * b2, -g23 * b1];
         let at = At::Xi(xi);
-        worst_h1 = worst_h1.max(agree("h1", sys.h1(&xi), h1_terms, rho_beta_sq, &at)?);
-        worst_h2 = worst_h2.max(agree("h2", sys.h2(&xi), h2_terms, rho_beta_sq, &at)?);
+        let derived = sys.derived(&xi);
+        worst_h1 = worst_h1.max(agree("h1", derived.h1, h1_terms, rho_beta_sq, &at)?);
+        worst_h2 = worst_h2.max(agree("h2", derived.h2, h2_terms, rho_beta_sq, &at)?);
     }
     Ok(Report::new(NAME, n)
         .with("max relative error of h1", worst_h1)

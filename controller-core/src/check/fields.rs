@@ -301,8 +301,9 @@ pub fn h1_h2_match_finite_differences<S: PolarSystem>(
     let (mut worst_h1, mut worst_h2) = (0.0f64, 0.0f64);
     for xi in region.samples(n) {
         let (h1, h2) = h_by_differences(sys, &xi);
-        worst_h1 = worst_h1.max(H1.check(sys.h1(&xi), h1, At::Xi(xi))?);
-        worst_h2 = worst_h2.max(H2.check(sys.h2(&xi), h2, At::Xi(xi))?);
+        let derived = sys.derived(&xi);
+        worst_h1 = worst_h1.max(H1.check(derived.h1, h1, At::Xi(xi))?);
+        worst_h2 = worst_h2.max(H2.check(derived.h2, h2, At::Xi(xi))?);
     }
     Ok(Report::new(NAME, n)
         .with("max relative error of h1", worst_h1)

@@ -9,7 +9,7 @@ use super::report::{require_omega, require_samples, violation, Num, Report, Viol
 use super::sampling::{domain_ends, AngleGrid};
 use crate::angle::{wrap, Omega};
 use crate::math;
-use crate::system::PolarSystem;
+use crate::system::{Design, PolarSystem};
 
 /// A partial is unbounded when refinement raises its largest sampled magnitude this much.
 const BLOW_UP: f64 = 1e3;
@@ -107,8 +107,8 @@ pub fn a9_gamma_partials_bounded<S: PolarSystem>(sys: &S, n: usize) -> Result<Re
     require_omega(A9, omega)?;
     require_samples(A9, n, 4)?;
     let grid = AngleGrid::new(omega, n);
-    let dalpha = |a, b| sys.gamma_dalpha(a, b);
-    let dbeta = |a, b| sys.gamma_dbeta(a, b);
+    let dalpha = |a, b| sys.design(a, b).gamma_dalpha;
+    let dbeta = |a, b| sys.design(a, b).gamma_dbeta;
     let partials = [
         Partial {
             name: "∂γ/∂α",
@@ -138,12 +138,13 @@ pub fn a10_gamma_second_partials_bounded<S: PolarSystem>(
     require_samples(A10, n, 4)?;
     let grid = AngleGrid::new(omega, n);
     let h = grid.step;
-    let in_alpha = |f: fn(&S, f64, f64) -> f64| {
-        move |a: f64, b: f64| central_difference(|t| [f(sys, wrap(t), b)], a, h)[0]
+    let in_alpha = |f: fn(Design) -> f64| {
+        move |a: f64, b: f64| central_difference(|t| [f(sys.design(wrap(t), b))], a, h)[0]
     };
-    let dalpha2 = in_alpha(S::gamma_dalpha);
-    let dalpha_dbeta = in_alpha(S::gamma_dbeta);
-    let dbeta2 = |a: f64, b: f64| central_difference(|t| [sys.gamma_dbeta(a, wrap(t))], b, h)[0];
+    let dalpha2 = in_alpha(|d| d.gamma_dalpha);
+    let dalpha_dbeta = in_alpha(|d| d.gamma_dbeta);
+    let dbeta2 =
+        |a: f64, b: f64| central_difference(|t| [sys.design(a, wrap(t)).gamma_dbeta], b, h)[0];
     let partials = [
         Partial {
             name: "∂²γ/∂α²",
@@ -187,7 +188,7 @@ pub fn a11_gamma_unbounded_at_the_ends_of_omega<S: PolarSystem>(
         for beta in grid.beta_values() {
             let values: Vec<f64> = APPROACH
                 .iter()
-                .map(|&d| math::abs(sys.gamma(wrap(end + side * d * width), beta)))
+                .map(|&d| math::abs(sys.design(wrap(end + side * d * width), beta).gamma))
                 .collect();
             a11_grows(&values, end, side, beta)?;
             smallest = smallest.min(values[values.len() - 1]);

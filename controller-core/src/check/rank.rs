@@ -42,7 +42,7 @@ pub fn distribution_matrix<S: PolarSystem>(sys: &S, xi: &[f64; 3]) -> Matrix3<f6
     Matrix3::from_columns(&[
         Vector3::from(sys.g1(xi)),
         Vector3::from(sys.g2(xi)),
-        Vector3::from(sys.lie_bracket(xi)),
+        Vector3::from(sys.derived(xi).lie_bracket),
     ])
 }
 
@@ -81,8 +81,9 @@ pub fn rank_lie_bracket_spans<S: PolarSystem>(
     }
     .check(determinant, &samples)?;
     let target = sys.target();
-    let on_line = TargetLine::new(region, target, n)
-        .check(RANK, "h1", true, |xi1| sys.h1(&[xi1, target[1], target[2]]))?;
+    let on_line = TargetLine::new(region, target, n).check(RANK, "h1", true, |xi1| {
+        sys.derived(&[xi1, target[1], target[2]]).h1
+    })?;
     Ok(Report::new(RANK, 2 * n)
         .with("min |det[g1, g2, [g1, g2]]|", on_region.value)
         .with("min σ3[g1, g2, [g1, g2]]", min_singular)
@@ -91,7 +92,7 @@ pub fn rank_lie_bracket_spans<S: PolarSystem>(
 
 /// The system's `lie_bracket` equals the bracket by differences at ξ.
 fn bracket_matches_differences<S: PolarSystem>(sys: &S, xi: &[f64; 3]) -> Result<(), Violation> {
-    let (derived, differences) = (sys.lie_bracket(xi), bracket_by_differences(sys, xi));
+    let (derived, differences) = (sys.derived(xi).lie_bracket, bracket_by_differences(sys, xi));
     for i in 0..3 {
         let names = ["[g1, g2]1", "[g1, g2]2", "[g1, g2]3"];
         let compare = Compare {
@@ -109,7 +110,7 @@ fn bracket_matches_differences<S: PolarSystem>(sys: &S, xi: &[f64; 3]) -> Result
 fn determinant_is_the_identity<S: PolarSystem>(sys: &S, xi: &[f64; 3]) -> Result<(), Violation> {
     let [g11, ..] = sys.g1(xi);
     let [_, g22, g23] = sys.g2(xi);
-    let identity = g11 * g11 * (g22 * g22 + g23 * g23) * sys.h1(xi);
+    let identity = g11 * g11 * (g22 * g22 + g23 * g23) * sys.derived(xi).h1;
     let compare = Compare {
         assumption: RANK,
         name: "det[g1, g2, [g1, g2]]",

@@ -23,7 +23,7 @@
 //!
 //! ```
 //! use controller_core::simulate::{ClosedLoop, Output, Rk4};
-//! # use controller_core::{angle::Omega, Control, ControlError, ControlledSystem, Gains, Polar, PolarSystem};
+//! # use controller_core::{angle::Omega, Control, ControlError, ControlledSystem, Derived, Design, Gains, Polar, PolarSystem};
 //! # struct Chained; // System A by hand, for the example
 //! # impl ControlledSystem for Chained {
 //! #     fn name(&self) -> &'static str { "A" }
@@ -43,13 +43,13 @@
 //! # impl PolarSystem for Chained {
 //! #     fn omega(&self) -> Omega { Omega::new(-1.5707963, 1.5707963) }
 //! #     fn beta0(&self) -> f64 { 3f64.atan() }
-//! #     fn lie_bracket(&self, _: &[f64; 3]) -> [f64; 3] { [0.0, 0.0, 1.0] }
-//! #     fn h1(&self, xi: &[f64; 3]) -> f64 { 1.0 / (1.0 + xi[0] * xi[0]) }
-//! #     fn h2(&self, _: &[f64; 3]) -> f64 { 0.0 }
-//! #     fn gamma(&self, a: f64, b: f64) -> f64 { b.tan() - a.tan() }
-//! #     fn gamma_dalpha(&self, a: f64, _: f64) -> f64 { -1.0 / a.cos().powi(2) }
-//! #     fn gamma_dbeta(&self, _: f64, b: f64) -> f64 { 1.0 / b.cos().powi(2) }
-//! #     fn sin_over_gamma(&self, a: f64, b: f64) -> f64 { a.cos() * b.cos() }
+//! #     fn derived(&self, xi: &[f64; 3]) -> Derived {
+//! #         Derived { h1: 1.0 / (1.0 + xi[0] * xi[0]), h2: 0.0, lie_bracket: [0.0, 0.0, 1.0] }
+//! #     }
+//! #     fn design(&self, a: f64, b: f64) -> Design {
+//! #         let gamma_dalpha = -1.0 / a.cos().powi(2);
+//! #         Design { gamma: b.tan() - a.tan(), gamma_dalpha, gamma_dbeta: 1.0 / b.cos().powi(2), sin_over_gamma: a.cos() * b.cos() }
+//! #     }
 //! #     fn polar(&self, xi: &[f64; 3]) -> Polar {
 //! #         let (x2, x3) = (xi[1] - 2.0, xi[2] - 4.0);
 //! #         Polar { rho_alpha: x2.hypot(x3), alpha: x3.atan2(x2), rho_beta: xi[0].hypot(1.0), beta: xi[0].atan() }

@@ -5,7 +5,7 @@ use core::f64::consts::FRAC_PI_2;
 use crate::angle::Omega;
 use crate::check::closed_loop::cos_pow;
 use crate::check::Region;
-use crate::{Control, ControlError, ControlledSystem, Gains, Polar, PolarSystem};
+use crate::{Control, ControlError, ControlledSystem, Derived, Design, Gains, Polar, PolarSystem};
 
 const TARGET: [f64; 3] = [3.0, 2.0, 4.0];
 
@@ -70,7 +70,10 @@ impl ControlledSystem for SystemA {
         } = admissible(self, xi)?;
         let Gains { k1, k2, m, c } = self.gains();
         let (s, cos_m) = ((beta - alpha).sin(), cos_pow(beta - alpha, m));
-        let (gamma, gamma0) = (self.gamma(alpha, beta), self.gamma(alpha, self.beta0()));
+        let (gamma, gamma0) = (
+            self.design(alpha, beta).gamma,
+            self.design(alpha, self.beta0()).gamma,
+        );
         let inner = s + alpha.cos() * beta.cos() * gamma0 / c;
         Ok(Control {
             u1: -k1 * gamma - k2 * cos_m / alpha.cos().powi(2) * inner,
@@ -78,20 +81,14 @@ impl ControlledSystem for SystemA {
         })
     }
 }
-impl PolarSystem for SystemA {
-    fn omega(&self) -> Omega {
-        Omega::new(-FRAC_PI_2, FRAC_PI_2)
-    }
-    fn beta0(&self) -> f64 {
-        TARGET[0].atan()
-    }
-    fn lie_bracket(&self, _: &[f64; 3]) -> [f64; 3] {
+impl SystemA {
+    fn lie_bracket(&self, _xi: &[f64; 3]) -> [f64; 3] {
         [0.0, 0.0, 1.0]
     }
     fn h1(&self, xi: &[f64; 3]) -> f64 {
         1.0 / (1.0 + xi[0] * xi[0])
     }
-    fn h2(&self, _: &[f64; 3]) -> f64 {
+    fn h2(&self, _xi: &[f64; 3]) -> f64 {
         0.0
     }
     fn gamma(&self, alpha: f64, beta: f64) -> f64 {
@@ -106,8 +103,33 @@ impl PolarSystem for SystemA {
     fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
         alpha.cos() * beta.cos()
     }
+}
+
+impl PolarSystem for SystemA {
+    fn omega(&self) -> Omega {
+        Omega::new(-FRAC_PI_2, FRAC_PI_2)
+    }
+    fn beta0(&self) -> f64 {
+        TARGET[0].atan()
+    }
+
     fn polar(&self, xi: &[f64; 3]) -> Polar {
         polar_about_target(xi, 1.0, xi[0])
+    }
+    fn derived(&self, xi: &[f64; 3]) -> Derived {
+        Derived {
+            h1: SystemA::h1(self, xi),
+            h2: SystemA::h2(self, xi),
+            lie_bracket: SystemA::lie_bracket(self, xi),
+        }
+    }
+    fn design(&self, alpha: f64, beta: f64) -> Design {
+        Design {
+            gamma: SystemA::gamma(self, alpha, beta),
+            gamma_dalpha: SystemA::gamma_dalpha(self, alpha, beta),
+            gamma_dbeta: SystemA::gamma_dbeta(self, alpha, beta),
+            sin_over_gamma: SystemA::sin_over_gamma(self, alpha, beta),
+        }
     }
 }
 
@@ -140,30 +162,24 @@ impl ControlledSystem for SystemB {
         } = admissible(self, xi)?;
         let Gains { k1, k2, m, c } = self.gains();
         let (s, cos_m) = ((beta - alpha).sin(), cos_pow(beta - alpha, m));
-        let gamma0 = self.gamma(alpha, self.beta0());
-        let inner = s + self.sin_over_gamma(alpha, beta) * gamma0 / c;
-        let bracket =
-            -k1 * self.gamma(alpha, beta) + 2.0 * k2 * cos_m / (2.0 * alpha).sin().powi(2) * inner;
+        let gamma0 = self.design(alpha, self.beta0()).gamma;
+        let inner = s + self.design(alpha, beta).sin_over_gamma * gamma0 / c;
+        let bracket = -k1 * self.design(alpha, beta).gamma
+            + 2.0 * k2 * cos_m / (2.0 * alpha).sin().powi(2) * inner;
         Ok(Control {
             u1: -(beta.sin().powi(2) / beta.tan().sqrt()) * bracket,
             u2: -k2 * beta.cos() * cos_m * rho_alpha,
         })
     }
 }
-impl PolarSystem for SystemB {
-    fn omega(&self) -> Omega {
-        Omega::new(0.0, FRAC_PI_2)
-    }
-    fn beta0(&self) -> f64 {
-        (TARGET[0] * TARGET[0]).atan()
-    }
+impl SystemB {
     fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] {
         [0.0, 0.0, 2.0 * xi[0]]
     }
     fn h1(&self, xi: &[f64; 3]) -> f64 {
         2.0 * xi[0] / (1.0 + xi[0].powi(4))
     }
-    fn h2(&self, _: &[f64; 3]) -> f64 {
+    fn h2(&self, _xi: &[f64; 3]) -> f64 {
         0.0
     }
     fn gamma(&self, alpha: f64, beta: f64) -> f64 {
@@ -179,8 +195,33 @@ impl PolarSystem for SystemB {
     fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
         -(2.0 * alpha).sin() * (2.0 * beta).sin() / (2.0 * (beta - alpha).cos())
     }
+}
+
+impl PolarSystem for SystemB {
+    fn omega(&self) -> Omega {
+        Omega::new(0.0, FRAC_PI_2)
+    }
+    fn beta0(&self) -> f64 {
+        (TARGET[0] * TARGET[0]).atan()
+    }
+
     fn polar(&self, xi: &[f64; 3]) -> Polar {
         polar_about_target(xi, 1.0, xi[0] * xi[0])
+    }
+    fn derived(&self, xi: &[f64; 3]) -> Derived {
+        Derived {
+            h1: SystemB::h1(self, xi),
+            h2: SystemB::h2(self, xi),
+            lie_bracket: SystemB::lie_bracket(self, xi),
+        }
+    }
+    fn design(&self, alpha: f64, beta: f64) -> Design {
+        Design {
+            gamma: SystemB::gamma(self, alpha, beta),
+            gamma_dalpha: SystemB::gamma_dalpha(self, alpha, beta),
+            gamma_dbeta: SystemB::gamma_dbeta(self, alpha, beta),
+            sin_over_gamma: SystemB::sin_over_gamma(self, alpha, beta),
+        }
     }
 }
 
@@ -195,18 +236,18 @@ pub(super) fn law_31<S: PolarSystem>(sys: &S, xi: &[f64; 3]) -> Result<Control, 
     let (Gains { k1, k2, m, c }, beta0) = (sys.gains(), sys.beta0());
     let (s, cos_m) = ((beta - alpha).sin(), cos_pow(beta - alpha, m));
     let (g11, g21) = (sys.g1(xi)[0], sys.g2(xi)[0]);
-    let (h1, h2) = (sys.h1(xi), sys.h2(xi));
-    let gamma0 = sys.gamma(alpha, beta0);
-    let bracket = -k1 * sys.gamma(alpha, beta)
-        + k2 * s * cos_m * sys.gamma_dalpha(alpha, beta)
+    let (h1, h2) = (sys.derived(xi).h1, sys.derived(xi).h2);
+    let gamma0 = sys.design(alpha, beta0).gamma;
+    let bracket = -k1 * sys.design(alpha, beta).gamma
+        + k2 * s * cos_m * sys.design(alpha, beta).gamma_dalpha
         + k2 / c
-            * sys.sin_over_gamma(alpha, beta)
+            * sys.design(alpha, beta).sin_over_gamma
             * gamma0
-            * sys.gamma_dalpha(alpha, beta0)
+            * sys.design(alpha, beta0).gamma_dalpha
             * cos_m;
     let drift = (h2 + h1 * g21) * k2 * rho_alpha / rho_beta * cos_m;
     Ok(Control {
-        u1: (bracket / sys.gamma_dbeta(alpha, beta) + drift) / (h1 * g11),
+        u1: (bracket / sys.design(alpha, beta).gamma_dbeta + drift) / (h1 * g11),
         u2: -k2 * cos_m * rho_alpha / rho_beta,
     })
 }
@@ -251,14 +292,7 @@ impl ControlledSystem for Skewed {
         law_31(self, xi)
     }
 }
-impl PolarSystem for Skewed {
-    fn omega(&self) -> Omega {
-        SystemA.omega()
-    }
-    fn beta0(&self) -> f64 {
-        let (g22, g23) = Skewed::g2_star(&SKEWED_TARGET);
-        g23.atan2(g22)
-    }
+impl Skewed {
     /// g11 ∂g2/∂ξ1 − (∇g11 · g2, 0, 0) with ∇g11 = [0, cos ξ2, 0].
     fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] {
         let (g22, _) = Skewed::g2_star(xi);
@@ -275,16 +309,26 @@ impl PolarSystem for Skewed {
         0.2 * (g22 * g22 - xi[2] * g23 * g23) / (g22 * g22 + g23 * g23)
     }
     fn gamma(&self, alpha: f64, beta: f64) -> f64 {
-        SystemA.gamma(alpha, beta)
+        SystemA.design(alpha, beta).gamma
     }
     fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
-        SystemA.gamma_dalpha(alpha, beta)
+        SystemA.design(alpha, beta).gamma_dalpha
     }
     fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
-        SystemA.gamma_dbeta(alpha, beta)
+        SystemA.design(alpha, beta).gamma_dbeta
     }
     fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
-        SystemA.sin_over_gamma(alpha, beta)
+        SystemA.design(alpha, beta).sin_over_gamma
+    }
+}
+
+impl PolarSystem for Skewed {
+    fn omega(&self) -> Omega {
+        SystemA.omega()
+    }
+    fn beta0(&self) -> f64 {
+        let (g22, g23) = Skewed::g2_star(&SKEWED_TARGET);
+        g23.atan2(g22)
     }
     fn polar(&self, xi: &[f64; 3]) -> Polar {
         let (g22, g23) = Skewed::g2_star(xi);
@@ -294,6 +338,21 @@ impl PolarSystem for Skewed {
             alpha: x3.atan2(x2),
             rho_beta: g22.hypot(g23),
             beta: g23.atan2(g22),
+        }
+    }
+    fn derived(&self, xi: &[f64; 3]) -> Derived {
+        Derived {
+            h1: Skewed::h1(self, xi),
+            h2: Skewed::h2(self, xi),
+            lie_bracket: Skewed::lie_bracket(self, xi),
+        }
+    }
+    fn design(&self, alpha: f64, beta: f64) -> Design {
+        Design {
+            gamma: Skewed::gamma(self, alpha, beta),
+            gamma_dalpha: Skewed::gamma_dalpha(self, alpha, beta),
+            gamma_dbeta: Skewed::gamma_dbeta(self, alpha, beta),
+            sin_over_gamma: Skewed::sin_over_gamma(self, alpha, beta),
         }
     }
 }
@@ -358,6 +417,52 @@ impl ControlledSystem for Broken {
         })
     }
 }
+impl Broken {
+    fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] {
+        match self.0 {
+            Defect::G11Zero | Defect::G2IndependentOfX1 => [0.0; 3],
+            Defect::BetaReturnsToBeta0 => [0.0, 0.0, 2.0 * xi[0] - 5.0],
+            _ => SystemA.derived(xi).lie_bracket,
+        }
+    }
+    fn h1(&self, xi: &[f64; 3]) -> f64 {
+        SystemA.derived(xi).h1
+    }
+    fn h2(&self, xi: &[f64; 3]) -> f64 {
+        match self.0 {
+            Defect::WrongH2 => 0.1 * xi[0],
+            _ => SystemA.derived(xi).h2,
+        }
+    }
+    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
+        match self.0 {
+            Defect::GammaExtraZero => SystemA.design(alpha, beta).gamma * (alpha - 0.2),
+            Defect::GammaNotMonotone => SystemA.design(alpha, beta).gamma + 2.0 * alpha,
+            _ => SystemA.design(alpha, beta).gamma,
+        }
+    }
+    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
+        match self.0 {
+            Defect::GammaNotMonotone => SystemA.design(alpha, beta).gamma_dalpha + 2.0,
+            _ => SystemA.design(alpha, beta).gamma_dalpha,
+        }
+    }
+    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
+        match self.0 {
+            Defect::GammaDbetaSign => -SystemA.design(alpha, beta).gamma_dbeta,
+            _ => SystemA.design(alpha, beta).gamma_dbeta,
+        }
+    }
+    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
+        let exact = SystemA.design(alpha, beta).sin_over_gamma;
+        match self.0 {
+            Defect::NaiveSinOverGamma => (beta - alpha).sin() / Broken::gamma(self, alpha, beta),
+            Defect::WrongDiagonalLimit if alpha == beta => -exact,
+            _ => exact,
+        }
+    }
+}
+
 impl PolarSystem for Broken {
     fn omega(&self) -> Omega {
         SystemA.omega()
@@ -368,49 +473,7 @@ impl PolarSystem for Broken {
             _ => SystemA.beta0(),
         }
     }
-    fn lie_bracket(&self, xi: &[f64; 3]) -> [f64; 3] {
-        match self.0 {
-            Defect::G11Zero | Defect::G2IndependentOfX1 => [0.0; 3],
-            Defect::BetaReturnsToBeta0 => [0.0, 0.0, 2.0 * xi[0] - 5.0],
-            _ => SystemA.lie_bracket(xi),
-        }
-    }
-    fn h1(&self, xi: &[f64; 3]) -> f64 {
-        SystemA.h1(xi)
-    }
-    fn h2(&self, xi: &[f64; 3]) -> f64 {
-        match self.0 {
-            Defect::WrongH2 => 0.1 * xi[0],
-            _ => SystemA.h2(xi),
-        }
-    }
-    fn gamma(&self, alpha: f64, beta: f64) -> f64 {
-        match self.0 {
-            Defect::GammaExtraZero => SystemA.gamma(alpha, beta) * (alpha - 0.2),
-            Defect::GammaNotMonotone => SystemA.gamma(alpha, beta) + 2.0 * alpha,
-            _ => SystemA.gamma(alpha, beta),
-        }
-    }
-    fn gamma_dalpha(&self, alpha: f64, beta: f64) -> f64 {
-        match self.0 {
-            Defect::GammaNotMonotone => SystemA.gamma_dalpha(alpha, beta) + 2.0,
-            _ => SystemA.gamma_dalpha(alpha, beta),
-        }
-    }
-    fn gamma_dbeta(&self, alpha: f64, beta: f64) -> f64 {
-        match self.0 {
-            Defect::GammaDbetaSign => -SystemA.gamma_dbeta(alpha, beta),
-            _ => SystemA.gamma_dbeta(alpha, beta),
-        }
-    }
-    fn sin_over_gamma(&self, alpha: f64, beta: f64) -> f64 {
-        let exact = SystemA.sin_over_gamma(alpha, beta);
-        match self.0 {
-            Defect::NaiveSinOverGamma => (beta - alpha).sin() / self.gamma(alpha, beta),
-            Defect::WrongDiagonalLimit if alpha == beta => -exact,
-            _ => exact,
-        }
-    }
+
     fn polar(&self, xi: &[f64; 3]) -> Polar {
         let polar = SystemA.polar(xi);
         match self.0 {
@@ -419,6 +482,21 @@ impl PolarSystem for Broken {
                 ..polar
             },
             _ => polar,
+        }
+    }
+    fn derived(&self, xi: &[f64; 3]) -> Derived {
+        Derived {
+            h1: Broken::h1(self, xi),
+            h2: Broken::h2(self, xi),
+            lie_bracket: Broken::lie_bracket(self, xi),
+        }
+    }
+    fn design(&self, alpha: f64, beta: f64) -> Design {
+        Design {
+            gamma: Broken::gamma(self, alpha, beta),
+            gamma_dalpha: Broken::gamma_dalpha(self, alpha, beta),
+            gamma_dbeta: Broken::gamma_dbeta(self, alpha, beta),
+            sin_over_gamma: Broken::sin_over_gamma(self, alpha, beta),
         }
     }
 }
