@@ -1,13 +1,13 @@
 //! The `#[cfg(test)]` module generated beside each system with a `check` block: one test
 //! per condition (A3–A11, the rank condition, the law's domain), the derived quantities
 //! against finite differences, and the Lyapunov identity V̇2 = −c k1 γ² (eq. 35) along
-//! the true closed loop. Each test runs its `controller_core::check::Condition` on every
+//! the true closed loop. Each test runs its `controller_core::conditions::Condition` on every
 //! declared region and fails with the violation's message.
 
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use controller_core::check::Condition;
+use controller_core::conditions::Condition;
 use controller_symbolic::ExprId;
 
 use crate::lower::CheckRegion;
@@ -48,7 +48,7 @@ pub(crate) fn check_constants(
             pub const CHECK_TARGET: [f64; 3] = [#(#target),*];
 
             /// The `check` block's regions of ξ, each `[(lo, hi); 3]` (one range per
-            /// component; `controller_core::check::Region::new` takes one), on which
+            /// component; `controller_core::conditions::Region::new` takes one), on which
             /// the generated tests check the assumptions.
             pub const CHECK_REGIONS: [[(f64, f64); 3]; #count] = [#(#boxes),*];
 
@@ -63,14 +63,14 @@ pub(crate) fn check_constants(
 pub(crate) fn test_module(name: &Ident, params: &[(String, ExprId)]) -> TokenStream {
     let params_argument = (!params.is_empty()).then(|| quote!(, super::#name::CHECK_PARAMS));
     let module = format_ident!("{}_assumptions", snake_case(&name.to_string()));
-    let check = quote!(::controller_core::check);
+    let conditions = quote!(::controller_core::conditions);
     let tests = Condition::ALL.iter().map(|condition| {
         let test = Ident::new(condition.test_name(), Span::call_site());
         let condition = Ident::new(condition.variant(), Span::call_site());
         quote! {
             #[test]
             fn #test() {
-                check(#check::Condition::#condition);
+                check(#conditions::Condition::#condition);
             }
         }
     });
@@ -83,15 +83,15 @@ pub(crate) fn test_module(name: &Ident, params: &[(String, ExprId)]) -> TokenStr
 
             /// Prints the reports of `condition` on every region, or fails with its
             /// violation.
-            fn check(condition: #check::Condition) {
+            fn check(condition: #conditions::Condition) {
                 let system = super::#name::new(
                     super::#name::CHECK_TARGET,
                     ::controller_core::Gains::PAPER
                     #params_argument
                 )
                 .expect("the `check` target is feasible");
-                let regions = super::#name::CHECK_REGIONS.map(#check::Region::new);
-                match #check::run_certified(condition, &system, &regions) {
+                let regions = super::#name::CHECK_REGIONS.map(#conditions::Region::new);
+                match #conditions::run_certified(condition, &system, &regions) {
                     ::core::result::Result::Ok(reports) => {
                         for report in reports {
                             std::println!("{report}");

@@ -492,7 +492,7 @@ fn control_law(system: &mut System, law: &Quantities) -> ControlLaw {
 mod tests {
     use super::{h1_h2, lie_bracket};
     use crate::errors::Errors;
-    use crate::{ast, check, lower, spec};
+    use crate::{ast, lower, spec, validate};
 
     /// det[g1, g2, [g1, g2]] − g11² ρβ² h1, for the declaration `body`, as the engine
     /// simplifies it (with common factors taken out of sums).
@@ -501,7 +501,7 @@ mod tests {
         let spec = spec::resolve(&declaration).unwrap();
         let mut errors = Errors::default();
         let lowered = lower::lower(&spec, &mut errors);
-        let mut system = check::check(&spec, lowered, errors).unwrap();
+        let mut system = validate::validate(&spec, lowered, errors).unwrap();
         let (h1, _) = h1_h2(&mut system);
         let bracket = lie_bracket(&mut system);
         let a = &mut system.arena;

@@ -12,7 +12,6 @@
 
 mod assumptions;
 pub mod ast;
-mod check;
 mod constants;
 mod derive;
 mod docs;
@@ -25,6 +24,7 @@ mod lower;
 mod pipeline;
 pub mod program;
 mod spec;
+mod validate;
 
 pub use export_c::CExport;
 

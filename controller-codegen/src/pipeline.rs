@@ -4,7 +4,7 @@
 use crate::ast::Declaration;
 use crate::derive::{self, Derivation};
 use crate::errors::Errors;
-use crate::{check, lower, spec};
+use crate::{lower, spec, validate};
 
 /// The law of a parsed declaration: resolve → lower → check → derive. The lowering's
 /// errors are reported with the first round of checks, so a mistake in an expression and
@@ -13,6 +13,6 @@ pub(crate) fn derive_law(declaration: &Declaration) -> syn::Result<Derivation> {
     let spec = spec::resolve(declaration)?;
     let mut errors = Errors::default();
     let lowered = lower::lower(&spec, &mut errors);
-    let system = check::check(&spec, lowered, errors)?;
+    let system = validate::validate(&spec, lowered, errors)?;
     Ok(derive::derive(system))
 }

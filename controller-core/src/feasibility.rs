@@ -22,8 +22,8 @@
 //! );
 //! ```
 
-use crate::angle::{Directions, Omega};
-use crate::{math, Control, ControlError};
+use crate::angle::{arg, Directions, Omega};
+use crate::{Control, ControlError};
 
 /// Every component of the measured `state` (ξ, or the error x) is finite.
 ///
@@ -64,12 +64,12 @@ pub fn polar<S: Copy + Into<f64>>(
     }
     let g2 = [g22.into(), g23.into()];
     if !directions.contains(g2) {
-        let beta = math::atan2(g2[1], g2[0]);
+        let beta = arg(g2[0], g2[1]);
         return Err(ControlError::BetaOutsideOmega { beta, omega });
     }
     let x = [x2.into(), x3.into()];
     if directions.branch(x).is_none() {
-        let alpha = math::atan2(x[1], x[0]);
+        let alpha = arg(x[0], x[1]);
         return Err(ControlError::AlphaOutsideDomain { alpha, omega });
     }
     Ok(())

@@ -43,7 +43,7 @@ pub mod angle;
 #[cfg(any(feature = "approx", test))]
 mod approximate;
 #[cfg(feature = "std")]
-pub mod check;
+pub mod conditions;
 mod control;
 mod enclosed;
 mod error;

@@ -5,8 +5,8 @@
 pub use controller_codegen::interpret::Interpreter;
 use controller_codegen::interpret::LawValues;
 use controller_core::angle::{Directions, Omega};
-use controller_core::check::certify::Certificate;
-use controller_core::check::{run_with_certificate, Condition, Region, Report, Violation};
+use controller_core::conditions::certify::Certificate;
+use controller_core::conditions::{run_with_certificate, Condition, Region, Report, Violation};
 use controller_core::number::Number;
 use controller_core::{feasibility, hybrid, small_error};
 use controller_core::{AngleQuantities, Enclosed, StateQuantities};
@@ -115,7 +115,7 @@ pub fn certify(law: Interpreter) -> Result<(Vec<Outcome>, Certificate), CheckErr
 /// [`CheckError::Certificate`].
 pub fn verify(law: Interpreter, certificate: &Certificate) -> Result<usize, CheckError> {
     let (system, regions) = checked_system(law)?;
-    controller_core::check::certify::verify(&system, &regions, certificate)
+    controller_core::conditions::certify::verify(&system, &regions, certificate)
         .map_err(CheckError::Certificate)
 }
 

@@ -1,6 +1,6 @@
 //! `System.check`: the assumption checks of the generated tests, as a list of dicts.
 
-use controller_core::check::{self, Condition, Report, Violation};
+use controller_core::conditions::{self, Condition, Report, Violation};
 use controller_core::Gains;
 use controller_runtime::declared;
 use pyo3::prelude::*;
@@ -19,12 +19,22 @@ pub(crate) fn check<'py>(
         Controller::A(_) => {
             let system =
                 SystemA::new(SystemA::CHECK_TARGET, Gains::PAPER).map_err(errors::config)?;
-            py.detach(|| run_all(&system, &SystemA::CHECK_REGIONS.map(check::Region::new)))
+            py.detach(|| {
+                run_all(
+                    &system,
+                    &SystemA::CHECK_REGIONS.map(conditions::Region::new),
+                )
+            })
         }
         Controller::B(_) => {
             let system =
                 SystemB::new(SystemB::CHECK_TARGET, Gains::PAPER).map_err(errors::config)?;
-            py.detach(|| run_all(&system, &SystemB::CHECK_REGIONS.map(check::Region::new)))
+            py.detach(|| {
+                run_all(
+                    &system,
+                    &SystemB::CHECK_REGIONS.map(conditions::Region::new),
+                )
+            })
         }
         Controller::Declared { text, .. } => {
             let law = declared::parse(text, "<spec>")
@@ -41,12 +51,17 @@ pub(crate) fn check<'py>(
 
 fn run_all<S: controller_core::Enclosed>(
     system: &S,
-    regions: &[check::Region],
+    regions: &[conditions::Region],
 ) -> Vec<declared::Outcome> {
     Condition::ALL
         .iter()
         .copied()
-        .map(|condition| (condition, check::run_certified(condition, system, regions)))
+        .map(|condition| {
+            (
+                condition,
+                conditions::run_certified(condition, system, regions),
+            )
+        })
         .collect()
 }
 

@@ -3,8 +3,8 @@
 //! steep, scaled and wrapped valid declarations, and a region around the target, pass
 //! every condition; certificates verify, and forged ones do not.
 
-use controller_core::check::certify::{state_quantity, Certificate};
-use controller_core::check::{Condition, Region};
+use controller_core::conditions::certify::{state_quantity, Certificate};
+use controller_core::conditions::{Condition, Region};
 use controller_core::Gains;
 use polar::declared::{self, Declared};
 use rand::{Rng, SeedableRng};
@@ -249,7 +249,7 @@ fn a_certificates_enclosures_hold_the_quantity_at_random_points() {
 #[test]
 fn every_certified_condition_is_in_the_certificate_with_the_tube_width() {
     let certificate = certified(&with_fields("[1, 0, 0]", "[0, 1, xi1]"));
-    for condition in controller_core::check::certify::CERTIFIED {
+    for condition in controller_core::conditions::certify::CERTIFIED {
         assert!(certificate
             .conditions
             .iter()
@@ -267,7 +267,7 @@ fn every_certified_condition_is_in_the_certificate_with_the_tube_width() {
 
 #[test]
 fn every_quantity_a_certificate_may_name_evaluates_and_no_other() {
-    use controller_core::check::certify::{
+    use controller_core::conditions::certify::{
         angle_quantity, enclose_state, ANGLE_QUANTITIES, STATE_QUANTITIES,
     };
     use controller_core::number::Interval;

@@ -5,7 +5,7 @@
 
 use approx::{assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use controller_core::nalgebra::{Matrix3x2, Vector2, Vector3};
-use controller_core::{check, Gains, PolarSystemExt};
+use controller_core::{conditions, Gains, PolarSystemExt};
 use controller_macros::polar_controller;
 
 polar_controller! {
@@ -25,7 +25,7 @@ polar_controller! {
 }
 
 const TARGET: [f64; 3] = [1.0, 0.5, 1.0];
-const REGION: check::Region = check::Region::new([(-1.0, 3.0), (-1.5, 2.5), (-1.0, 3.0)]);
+const REGION: conditions::Region = conditions::Region::new([(-1.0, 3.0), (-1.5, 2.5), (-1.0, 3.0)]);
 
 fn system() -> SkewedChain {
     SkewedChain::new(TARGET, Gains::PAPER).unwrap()
@@ -64,7 +64,7 @@ fn h2_matches_eq_15_by_hand() {
 #[test]
 fn the_lyapunov_identity_holds_along_the_closed_loop() {
     let report =
-        check::lyapunov_identity(&system(), &REGION, 4000).unwrap_or_else(|v| panic!("{v}"));
+        conditions::lyapunov_identity(&system(), &REGION, 4000).unwrap_or_else(|v| panic!("{v}"));
     println!("{report}");
 }
 

@@ -246,8 +246,8 @@ impl<'a, S: ControlledSystem> ClosedLoop<'a, S> {
             xi,
             x,
             control,
-            alpha: crate::math::atan2(x[2], x[1]),
-            beta: crate::math::atan2(g2[2], g2[1]),
+            alpha: crate::angle::arg(x[1], x[2]),
+            beta: crate::angle::arg(g2[1], g2[2]),
             rho_alpha: rho_alpha(&x),
             mode,
         }

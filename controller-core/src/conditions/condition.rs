@@ -147,7 +147,7 @@ impl Condition {
 /// # Example
 ///
 /// ```
-/// use controller_core::check::{run, Condition, Region};
+/// use controller_core::conditions::{run, Condition, Region};
 /// use controller_core::PolarSystem;
 /// # fn demo<S: PolarSystem>(system: &S) {
 /// let regions = [Region::new([(1.0, 5.0), (2.5, 6.0), (4.5, 8.0)])];

@@ -121,7 +121,7 @@ pub(super) fn check_beta0_at_target(spec: &Spec<'_>, system: &System, errors: &m
         env[a.as_var(*param).expect("a variable").index()] = *value;
     }
     let g = tape.eval(&env);
-    let beta0 = g[1].atan2(g[0]);
+    let beta0 = controller_core::angle::arg(g[0], g[1]);
     let Omega { lo, hi } = system.omega;
     if !(system.omega.contains(beta0) && g[0].is_finite() && g[1].is_finite()) {
         let [t1, t2, t3] = written.target;

@@ -8,7 +8,7 @@ use super::systems::{SystemA, SystemB};
 use super::{N, REGION};
 use crate::angle::Omega;
 use crate::angle::{ominus, Branch};
-use crate::check::sampling::{domain_ends, AngleGrid};
+use crate::conditions::sampling::{domain_ends, AngleGrid};
 use crate::PolarSystem;
 
 #[test]

@@ -3,8 +3,8 @@
 use core::f64::consts::FRAC_PI_2;
 
 use crate::angle::Omega;
-use crate::check::closed_loop::cos_pow;
-use crate::check::Region;
+use crate::conditions::closed_loop::cos_pow;
+use crate::conditions::Region;
 use crate::{Control, ControlError, ControlledSystem, Derived, Design, Gains, Polar, PolarSystem};
 
 const TARGET: [f64; 3] = [3.0, 2.0, 4.0];

@@ -1,6 +1,6 @@
 //! How numbers and samples print in messages.
 
-use crate::check::report::{At, Num};
+use crate::conditions::report::{At, Num};
 
 #[test]
 fn numbers_print_with_six_significant_digits() {

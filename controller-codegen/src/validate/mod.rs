@@ -18,7 +18,11 @@ use crate::spec::Spec;
 
 /// Checks `lowered`, lowered from `spec` with the errors `errors`, into a [`System`],
 /// reporting every failure of a round at once.
-pub(crate) fn check(spec: &Spec<'_>, lowered: Lowered, mut errors: Errors) -> syn::Result<System> {
+pub(crate) fn validate(
+    spec: &Spec<'_>,
+    lowered: Lowered,
+    mut errors: Errors,
+) -> syn::Result<System> {
     let system = declaration(spec, lowered, &mut errors);
     let mut system = errors.finish_some(system)?;
     let mut errors = Errors::default();

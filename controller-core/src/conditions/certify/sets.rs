@@ -5,7 +5,7 @@ use core::f64::consts::PI;
 
 use super::search::Cell;
 use crate::angle::{wrap, Branch, Omega};
-use crate::check::Region;
+use crate::conditions::Region;
 
 /// The ends of Ω and Ω′ are kept clear by this fraction of |Ω|, as in the sampled checks
 /// (γ has its poles there, A11).

@@ -2,8 +2,8 @@
 
 use super::systems::{Broken, Defect, SystemA, SystemB};
 use super::{run, N, REGION};
-use crate::check::Condition;
-use crate::check::{
+use crate::conditions::Condition;
+use crate::conditions::{
     a3_input_fields_nonvanishing, a6_gamma_vanishes_only_on_the_diagonal, lyapunov_identity,
     polar_dynamics, Region,
 };

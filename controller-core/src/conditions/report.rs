@@ -15,7 +15,7 @@ const VANISHING: f64 = 1e-12;
 /// # Example
 ///
 /// ```
-/// use controller_core::check::{Bound, Report};
+/// use controller_core::conditions::{Bound, Report};
 ///
 /// let report = Report {
 ///     assumption: "A3",
@@ -95,7 +95,7 @@ impl fmt::Display for Report {
 /// # Example
 ///
 /// ```
-/// use controller_core::check::Violation;
+/// use controller_core::conditions::Violation;
 ///
 /// let violation = Violation { assumption: "A3", message: "|g11| = 0 at ξ = [1, 2, 3]".into() };
 /// assert_eq!(violation.to_string(), "A3 violated: |g11| = 0 at ξ = [1, 2, 3]");

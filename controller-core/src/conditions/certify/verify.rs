@@ -7,7 +7,7 @@ use super::quantity::{angle_quantity, enclose_state, Rule};
 use super::search::Cell;
 use super::sets;
 use super::CERTIFIED;
-use crate::check::Region;
+use crate::conditions::Region;
 use crate::enclosed::Enclosed;
 use crate::number::Interval;
 

@@ -4,8 +4,8 @@ use approx::{assert_abs_diff_eq, relative_eq};
 
 use super::systems::{law_31, Skewed, SystemA, SystemB, SKEWED_REGIONS};
 use super::{run, N, REGION};
-use crate::check::{lyapunov_identity, polar_dynamics, Region};
-use crate::check::{Condition, REGION_SAMPLES};
+use crate::conditions::{lyapunov_identity, polar_dynamics, Region};
+use crate::conditions::{Condition, REGION_SAMPLES};
 use crate::{ControlledSystem, PolarSystem};
 
 /// Runs every check on `sys` over `region`, panicking with the first violation.

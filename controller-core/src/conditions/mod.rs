@@ -42,7 +42,7 @@
 //! # Example
 //!
 //! ```
-//! use controller_core::check::Region;
+//! use controller_core::conditions::Region;
 //!
 //! let region = Region::new([(1.0, 5.0), (2.5, 6.0), (4.5, 8.0)]);
 //! let samples: Vec<[f64; 3]> = region.samples(100).collect();
