@@ -1,10 +1,15 @@
 //! The paper's experiments (Section 5.3), as data, and running them.
 
+use controller_core::angle::Omega;
 use controller_core::hybrid::Hybrid;
+use controller_core::number::Number;
 use controller_core::simulate::{
     ClosedLoop, Coordinates, DormandPrince, Hold, MeasurementNoise, Output, Rk4, Trajectory,
 };
-use controller_core::{ConfigError, Gains, Limits, PolarSystem};
+use controller_core::{
+    AngleQuantities, ConfigError, Control, ControlError, ControlledSystem, Derived, Design,
+    Enclosed, Gains, Limits, Polar, PolarSystem, StateQuantities,
+};
 
 use systems::{SystemA, SystemB};
 
@@ -27,6 +32,99 @@ pub enum SystemKind {
     A,
     /// System B, eq. (53).
     B,
+}
+
+impl SystemKind {
+    /// The system's design arc Ω.
+    pub fn omega(self) -> Omega {
+        match self {
+            SystemKind::A => SystemA::OMEGA,
+            SystemKind::B => SystemB::OMEGA,
+        }
+    }
+
+    /// The system's controller for `target` with `gains`.
+    ///
+    /// # Errors
+    ///
+    /// As the generated `new`: a gain or the target out of range, or β0 outside Ω.
+    pub fn build(self, target: [f64; 3], gains: Gains) -> Result<PaperSystem, ConfigError> {
+        Ok(match self {
+            SystemKind::A => PaperSystem::A(SystemA::new(target, gains)?),
+            SystemKind::B => PaperSystem::B(SystemB::new(target, gains)?),
+        })
+    }
+}
+
+/// One of the paper's systems, built ([`SystemKind::build`]): every trait method is the
+/// generated system's.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PaperSystem {
+    /// System A, eq. (52).
+    A(SystemA),
+    /// System B, eq. (53).
+    B(SystemB),
+}
+
+/// `$call` on whichever system `$self` holds, bound to `$system`.
+macro_rules! each {
+    ($self:expr, $system:ident => $call:expr) => {
+        match $self {
+            PaperSystem::A($system) => $call,
+            PaperSystem::B($system) => $call,
+        }
+    };
+}
+
+impl ControlledSystem for PaperSystem {
+    fn name(&self) -> &str {
+        each!(self, s => s.name())
+    }
+    fn target(&self) -> [f64; 3] {
+        each!(self, s => ControlledSystem::target(s))
+    }
+    fn gains(&self) -> Gains {
+        each!(self, s => ControlledSystem::gains(s))
+    }
+    fn g1(&self, xi: &[f64; 3]) -> [f64; 3] {
+        each!(self, s => ControlledSystem::g1(s, xi))
+    }
+    fn g2(&self, xi: &[f64; 3]) -> [f64; 3] {
+        each!(self, s => ControlledSystem::g2(s, xi))
+    }
+    fn control(&self, xi: &[f64; 3]) -> Result<Control, ControlError> {
+        each!(self, s => ControlledSystem::control(s, xi))
+    }
+    fn control_from_error(&self, x: &[f64; 3]) -> Result<Control, ControlError> {
+        each!(self, s => ControlledSystem::control_from_error(s, x))
+    }
+}
+
+impl PolarSystem for PaperSystem {
+    fn omega(&self) -> Omega {
+        each!(self, s => PolarSystem::omega(s))
+    }
+    fn beta0(&self) -> f64 {
+        each!(self, s => PolarSystem::beta0(s))
+    }
+    fn polar(&self, xi: &[f64; 3]) -> Polar {
+        each!(self, s => PolarSystem::polar(s, xi))
+    }
+    fn derived(&self, xi: &[f64; 3]) -> Derived {
+        each!(self, s => PolarSystem::derived(s, xi))
+    }
+    fn design(&self, alpha: f64, beta: f64) -> Design {
+        each!(self, s => PolarSystem::design(s, alpha, beta))
+    }
+}
+
+impl Enclosed for PaperSystem {
+    fn state_quantities<N: Number>(&self, xi: [N; 3]) -> StateQuantities<N> {
+        each!(self, s => s.state_quantities(xi))
+    }
+    fn angle_quantities<N: Number>(&self, alpha: N, beta: N) -> AngleQuantities<N> {
+        each!(self, s => s.angle_quantities(alpha, beta))
+    }
 }
 
 /// How to integrate.
@@ -103,10 +201,8 @@ impl Experiment {
 
     /// Simulates the run.
     pub fn run(&self) -> Result<Trajectory, ConfigError> {
-        match self.system {
-            SystemKind::A => Ok(self.simulation.run(&SystemA::new(self.target, self.gains)?)),
-            SystemKind::B => Ok(self.simulation.run(&SystemB::new(self.target, self.gains)?)),
-        }
+        let system = self.system.build(self.target, self.gains)?;
+        Ok(self.simulation.run(&system))
     }
 }
 

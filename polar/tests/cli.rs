@@ -129,7 +129,8 @@ fn system_b_across_its_sign_condition_is_explained() {
     let output = polar(&["simulate", "--system", "b", "--xi0", "-1,4,6"]);
     assert_eq!(output.status.code(), Some(2));
     assert!(
-        stderr(&output).contains("sgn ξ1(0) = sgn ξd1 (eq. 70)"),
+        stderr(&output).contains("opposite sides of h1 g11 = 0")
+            && stderr(&output).contains("eq. 70, sgn ξ1(0) = sgn ξd1"),
         "{}",
         stderr(&output)
     );

@@ -8,7 +8,7 @@ use controller_core::angle::Branch;
 use controller_core::hybrid::Hybrid;
 use controller_core::simulate::Law;
 use polar::experiments::{SystemKind, TARGET};
-use polar::sweep::{omega, sweep, Category, Grid, Outcome, Plane, Settings, Sweep};
+use polar::sweep::{sweep, Category, Grid, Outcome, Plane, Settings, Sweep};
 
 /// The paper's settings over a 20 s horizon: long enough for the paper's region.
 fn quick() -> Settings {
@@ -61,7 +61,7 @@ fn the_papers_region_converges_under_both_laws() {
 #[test]
 fn system_b_is_infeasible_outside_omega_and_its_opposite() {
     let result = run(SystemKind::B, Law::Original, Plane::XI1_ALPHA, 8);
-    let omega = omega(SystemKind::B);
+    let omega = SystemKind::B.omega();
     for cell in &result.cells {
         let neither = omega.branch(cell.alpha0).is_none();
         let wrong_sign = cell.xi0[0] <= 0.0;
@@ -76,7 +76,7 @@ fn system_b_is_infeasible_outside_omega_and_its_opposite() {
 #[test]
 fn the_xi2_xi3_plane_reaches_the_papers_both_branches() {
     let result = run(SystemKind::A, Law::Original, Plane::XI2_XI3, 4);
-    let omega = omega(SystemKind::A);
+    let omega = SystemKind::A.omega();
     let branches: Vec<_> = result
         .cells
         .iter()
@@ -194,7 +194,7 @@ fn a_declared_system_sweeps_as_the_compiled_one() {
         let compiled = sweep(SystemKind::B, law, &grid, &quick(), || {}).unwrap();
         let declared = declared_system_b();
         let interpreted =
-            polar::sweep::sweep_system(&declared, "SystemB", true, law, &grid, &quick(), || {});
+            polar::sweep::sweep_system(&declared, "SystemB", law, &grid, &quick(), || {});
         assert_eq!(interpreted.system, "SystemB");
         assert_eq!(interpreted.omega, compiled.omega);
         for (c, d) in compiled.cells.iter().zip(&interpreted.cells) {

@@ -5,9 +5,6 @@ use std::f64::consts::PI;
 use controller_core::angle::{ominus, oplus, Omega};
 use serde::Serialize;
 
-use crate::experiments::SystemKind;
-use systems::{SystemA, SystemB};
-
 /// A plane of initial states ξ(0) around the target ξd.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Plane {
@@ -148,14 +145,6 @@ impl Grid {
             Plane::Xi1Alpha { .. } => (xi[0], alpha_of(xi, self.target)),
             Plane::Xi2Xi3 { .. } => (xi[1], xi[2]),
         }
-    }
-}
-
-/// Ω of a system.
-pub fn omega(system: SystemKind) -> Omega {
-    match system {
-        SystemKind::A => SystemA::OMEGA,
-        SystemKind::B => SystemB::OMEGA,
     }
 }
 

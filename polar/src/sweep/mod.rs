@@ -44,7 +44,7 @@ mod run;
 #[cfg(test)]
 mod tests;
 
-pub use grid::{boundaries, distance_to_boundary, omega, Axis, Grid, Plane};
+pub use grid::{boundaries, distance_to_boundary, Axis, Grid, Plane};
 pub use report::{
     time_span, BoundaryBin, ByCategory, Failures, GridJson, SettingsJson, SweepJson, SweepReport,
     TimeStats,

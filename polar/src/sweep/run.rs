@@ -13,7 +13,7 @@ use super::grid::{alpha_of, Grid};
 use controller_core::angle::Omega;
 
 use crate::experiments::SystemKind;
-use systems::{SystemA, SystemB};
+use crate::start;
 
 /// How each run is simulated and judged.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,7 +56,8 @@ impl Settings {
 /// Why the controller is not defined at ξ(0).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Infeasible {
-    /// System B with sgn ξ1(0) ≠ sgn ξd1: A5 fails across ξ1 = 0 (eq. 70).
+    /// ξ(0) on the other side of h1 g11 = 0 than ξd: for System B, sgn ξ1(0) ≠ sgn ξd1
+    /// (eq. 70; see `controller_runtime::start::target_side`).
     SignCondition,
     /// The law itself refuses ξ(0): ρα = 0, β ∉ Ω, α ∉ Ω ∪ Ω′, …
     Control(ControlError),
@@ -168,29 +169,17 @@ pub fn law_name(law: Law) -> &'static str {
     }
 }
 
-/// Whether ξ(0) must have the sign of ξd1: System B's A5 (eq. 70).
-fn has_sign_condition(system: SystemKind) -> bool {
-    system == SystemKind::B
-}
-
-/// sgn a = sgn b, with 0 the sign of neither.
-fn same_sign(a: f64, b: f64) -> bool {
-    (a > 0.0 && b > 0.0) || (a < 0.0 && b < 0.0)
-}
-
 /// One system under one law: what it takes to run a cell.
 struct Runner<'a, S> {
     system: &'a S,
     law: Law,
     settings: &'a Settings,
-    sign_condition: bool,
 }
 
 impl<S: PolarSystem> Runner<'_, S> {
     /// Why the controller is not defined at ξ(0), if it is not.
     fn infeasibility(&self, xi0: [f64; 3]) -> Option<Infeasible> {
-        let target = self.system.target();
-        if self.sign_condition && !same_sign(xi0[0], target[0]) {
+        if start::target_side(self.system, &xi0).is_err() {
             return Some(Infeasible::SignCondition);
         }
         let closed_loop = self.closed_loop();
@@ -317,56 +306,23 @@ pub fn sweep(
     settings: &Settings,
     progress: impl Fn() + Sync,
 ) -> Result<Sweep, ConfigError> {
-    let (target, gains) = (grid.target, settings.gains);
     let name = format!("{system:?}");
-    let sign_condition = has_sign_condition(system);
-    Ok(match system {
-        SystemKind::A => {
-            let system = SystemA::new(target, gains)?;
-            sweep_system(
-                &system,
-                &name,
-                sign_condition,
-                law,
-                grid,
-                settings,
-                progress,
-            )
-        }
-        SystemKind::B => {
-            let system = SystemB::new(target, gains)?;
-            sweep_system(
-                &system,
-                &name,
-                sign_condition,
-                law,
-                grid,
-                settings,
-                progress,
-            )
-        }
-    })
+    let system = system.build(grid.target, settings.gains)?;
+    Ok(sweep_system(&system, &name, law, grid, settings, progress))
 }
 
 /// Runs every cell of `grid` for `system` (built for the grid's target and the settings'
-/// gains), named `name`, in parallel on rayon's pool, calling `progress` after each;
-/// `sign_condition` marks the starts with sgn ξ1(0) ≠ sgn ξd1 infeasible (System B's
-/// eq. 70).
+/// gains), named `name`, in parallel on rayon's pool, calling `progress` after each.
 pub fn sweep_system<S: PolarSystem + Sync>(
     system: &S,
     name: &str,
-    sign_condition: bool,
     law: Law,
     grid: &Grid,
     settings: &Settings,
     progress: impl Fn() + Sync,
 ) -> Sweep {
     let started = Instant::now();
-    let cells = run_cells(
-        &runner(system, law, settings, sign_condition),
-        grid,
-        &progress,
-    );
+    let cells = run_cells(&runner(system, law, settings), grid, &progress);
     Sweep {
         system: name.to_owned(),
         omega: system.omega(),
@@ -378,17 +334,11 @@ pub fn sweep_system<S: PolarSystem + Sync>(
     }
 }
 
-fn runner<'a, S>(
-    system: &'a S,
-    law: Law,
-    settings: &'a Settings,
-    sign_condition: bool,
-) -> Runner<'a, S> {
+fn runner<'a, S>(system: &'a S, law: Law, settings: &'a Settings) -> Runner<'a, S> {
     Runner {
         system,
         law,
         settings,
-        sign_condition,
     }
 }
 
@@ -419,21 +369,6 @@ pub fn outcome(
     settings: &Settings,
     xi0: [f64; 3],
 ) -> Result<Outcome, ConfigError> {
-    let sign_condition = has_sign_condition(system);
-    Ok(match system {
-        SystemKind::A => runner(
-            &SystemA::new(target, settings.gains)?,
-            law,
-            settings,
-            sign_condition,
-        )
-        .outcome(xi0),
-        SystemKind::B => runner(
-            &SystemB::new(target, settings.gains)?,
-            law,
-            settings,
-            sign_condition,
-        )
-        .outcome(xi0),
-    })
+    let system = system.build(target, settings.gains)?;
+    Ok(runner(&system, law, settings).outcome(xi0))
 }

@@ -5,10 +5,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use controller_core::simulate::{Sample, Trajectory};
-use polar::experiments::{catalogue, Experiment, SystemKind};
+use polar::experiments::{catalogue, Experiment};
 use polar::summary::{markdown, summarize, RunSummary};
 use polar::{plot, table};
-use systems::{SystemA, SystemB};
 
 /// Where to write.
 #[derive(clap::Args)]
@@ -90,7 +89,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     write_paths(&args.out, &runs)?;
     let summaries: Vec<RunSummary> = runs
         .iter()
-        .map(|(e, t)| summarize(e, omega_of(e.system), t))
+        .map(|(e, t)| summarize(e, e.system.omega(), t))
         .collect();
     write_summaries(&args.out, &summaries)?;
     println!("{}", markdown(&summaries));
@@ -104,13 +103,6 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         args.out.display()
     );
     Ok(())
-}
-
-fn omega_of(system: SystemKind) -> controller_core::angle::Omega {
-    match system {
-        SystemKind::A => SystemA::OMEGA,
-        SystemKind::B => SystemB::OMEGA,
-    }
 }
 
 fn write_paths(out: &Path, runs: &[(Experiment, Trajectory)]) -> Result<(), String> {

@@ -3,7 +3,6 @@
 use crate::Failure;
 use std::path::PathBuf;
 
-use controller_core::angle::Omega;
 use controller_core::simulate::Trajectory;
 use controller_core::{ControlledSystem, Gains, PolarSystem};
 use polar::declared::{self, Declared};
@@ -12,7 +11,6 @@ use polar::plot;
 use polar::settings::{Method, RunSettings};
 use polar::start;
 use polar::summary::{summarize, summarize_run, Label};
-use systems::{SystemA, SystemB};
 
 use crate::args::{CoordinatesName, SystemName, Vector3};
 
@@ -163,7 +161,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             };
             start::check_experiment(&experiment).map_err(infeasible_start)?;
             let trajectory = experiment.run()?;
-            let summary = summarize(&experiment, omega(kind), &trajectory);
+            let summary = summarize(&experiment, kind.omega(), &trajectory);
             let title = format!("System {kind:?} from {:?}", experiment.simulation.xi0);
             (summary, trajectory, title)
         }
@@ -234,13 +232,6 @@ fn gains(args: &Args) -> Gains {
         k2: args.k2,
         m: args.m,
         c: args.c,
-    }
-}
-
-fn omega(system: SystemKind) -> Omega {
-    match system {
-        SystemKind::A => SystemA::OMEGA,
-        SystemKind::B => SystemB::OMEGA,
     }
 }
 

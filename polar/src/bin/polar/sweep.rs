@@ -122,7 +122,6 @@ fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> R
                     Ok(sweep_system(
                         &system,
                         system.name(),
-                        false,
                         law,
                         grid,
                         settings,
