@@ -12,7 +12,7 @@
 //!   inputs and the input matrix G(ξ) = [g1 g2];
 //! - [`linear`]: the local behaviour near α = β = β0 (eqs. 44–46), H as a nalgebra
 //!   [`Matrix2`](nalgebra::Matrix2);
-//! - [`check`] (with `std`): the numerical checks of assumptions A3–A11, the rank
+//! - [`conditions`] (with `std`): the evaluators of assumptions A3–A11, the rank
 //!   condition, the law's domain and the closed-loop identities (28), (30), (35) that the
 //!   generated tests call;
 //! - [`math`]: every elementary function generated code calls, so the same code can target

@@ -18,14 +18,12 @@
 //! assert!(experiment.simulation.horizon > 0.0);
 //! ```
 
-pub mod parking;
+pub mod park;
+pub mod plot;
+pub mod reproduce;
 pub mod sampled;
-pub mod steering;
 pub mod sweep;
 pub mod table;
-pub mod unicycle;
-
-pub mod plot;
 
 // the run-time layer the Python front shares, under the paths the program has used
 pub use controller_runtime::{

@@ -7,8 +7,8 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use super::{draw_legend, legend_line, render, write, PlotError, COLOURS, FONT};
-use crate::parking::Parking;
-use crate::unicycle::Pose;
+use crate::park::unicycle::Pose;
+use crate::park::Parking;
 
 /// Size of the path figure in pixels (square: the plane is drawn to scale).
 const PATH_SIZE: (u32, u32) = (900, 900);

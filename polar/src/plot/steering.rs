@@ -4,7 +4,7 @@ use plotters::prelude::*;
 
 use super::parking::{arrow_at, square_bounds};
 use super::{draw_legend, legend_line, render, write, PlotError, COLOURS, FONT};
-use crate::unicycle::Pose;
+use crate::park::unicycle::Pose;
 use std::path::Path;
 
 /// One panel: a manoeuvre's goal and each law's path to it.

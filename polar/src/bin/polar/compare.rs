@@ -4,11 +4,11 @@
 use std::path::Path;
 
 use controller_core::simulate::Hold;
-use polar::plot::{self, PathPanel};
-use polar::steering::{
+use polar::park::steering::{
     comparison_table, Actuation, Law, Manoeuvre, ManoeuvreRuns, Run, SteeringError, VelocityLimits,
     MANOEUVRES,
 };
+use polar::plot::{self, PathPanel};
 
 /// The table of every law on every manoeuvre, unlimited, then within `limits` (both
 /// through `hold` if given), and compare.svg of the unlimited paths (the limited ones

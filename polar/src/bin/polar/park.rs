@@ -7,10 +7,10 @@ use std::path::PathBuf;
 use controller_core::simulate::Hold;
 use controller_core::Gains;
 use controller_core::Readable;
-use polar::parking::{Manoeuvre, Parking};
+use polar::park::steering::{self, Actuation, Law, VelocityLimits, STEP};
+use polar::park::unicycle::Pose;
+use polar::park::{Manoeuvre, Parking};
 use polar::plot;
-use polar::steering::{self, Actuation, Law, VelocityLimits, STEP};
-use polar::unicycle::Pose;
 
 use crate::args::Vector3;
 use crate::compare;

@@ -6,9 +6,9 @@ use std::path::PathBuf;
 
 use controller_core::simulate::{ClosedLoop, Coordinates, Output, Rk4, Trajectory};
 use controller_core::Gains;
+use polar::park::steering::{largest_separation, Law, Manoeuvre, Run, SteeringError, MANOEUVRES};
+use polar::park::unicycle::Pose;
 use polar::plot;
-use polar::steering::{largest_separation, Law, Manoeuvre, Run, SteeringError, MANOEUVRES};
-use polar::unicycle::Pose;
 use systems::robots::hopping::{HoppingRobot, HoppingRobotParams};
 
 use crate::compare::panel;

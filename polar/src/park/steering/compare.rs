@@ -11,7 +11,7 @@ use super::{
     Actuation, Aicardi, AicardiGains, ChainedRoute, Direct, SteeringError, SteeringLaw, Textbook,
     TextbookGains,
 };
-use crate::unicycle::Pose;
+use crate::park::unicycle::Pose;
 use systems::robots::unicycle::{UnicycleCircle, UnicycleHalfPlane};
 
 /// The laws compared.
@@ -207,7 +207,7 @@ pub fn largest_separation(a: &Run, b: &Run) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::steering::VelocityLimits;
+    use crate::park::steering::VelocityLimits;
     use approx::assert_relative_eq;
     use controller_core::{ConfigError, ControlError};
 

@@ -1,7 +1,10 @@
 //! Parking a differential-drive robot with System A's controller: the goal pose is the
-//! target of the chained form (see [`unicycle`](crate::unicycle)), the closed loop is
+//! target of the chained form (see [`unicycle`]), the closed loop is
 //! integrated in the error coordinates, and the run is mapped back to poses and the
-//! robot's inputs (v, ω).
+//! robot's inputs (v, ω). The steering laws it is compared with live in [`steering`].
+
+pub mod steering;
+pub mod unicycle;
 
 use std::fmt;
 
@@ -10,8 +13,8 @@ use controller_core::simulate::{Coordinates, Trajectory};
 use controller_core::{ConfigError, ControlError, Gains};
 
 use crate::experiments::{Integrator, Simulation};
-use crate::steering::Run;
-use crate::unicycle::{velocity, Facing, Pose, PoseError, Velocity};
+use crate::park::steering::Run;
+use crate::park::unicycle::{velocity, Facing, Pose, PoseError, Velocity};
 use systems::SystemA;
 
 /// A parking manoeuvre: where from, where to, for how long.

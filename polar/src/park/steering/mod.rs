@@ -12,8 +12,8 @@
 //! # Example
 //!
 //! ```
-//! use polar::steering::{Law, Manoeuvre};
-//! use polar::unicycle::Pose;
+//! use polar::park::steering::{Law, Manoeuvre};
+//! use polar::park::unicycle::Pose;
 //!
 //! let manoeuvre = Manoeuvre {
 //!     from: Pose { x: 3.0, y: 2.0, theta: 0.0 },
@@ -22,7 +22,7 @@
 //! let run = manoeuvre.drive(Law::Aicardi, 30.0)?;
 //! assert!(run.stopped.is_none());
 //! assert!(run.final_error() < 1e-6);
-//! # Ok::<(), polar::steering::SteeringError>(())
+//! # Ok::<(), polar::park::steering::SteeringError>(())
 //! ```
 
 mod aicardi;
@@ -36,7 +36,7 @@ use std::fmt;
 use controller_core::simulate::Hold;
 use controller_core::{ConfigError, Control, ControlError, Limits};
 
-use crate::unicycle::{Pose, PoseError, Velocity};
+use crate::park::unicycle::{Pose, PoseError, Velocity};
 
 pub use aicardi::{Aicardi, AicardiGains};
 pub use compare::{

@@ -4,7 +4,7 @@
 use controller_core::angle::wrap;
 
 use super::{command, Actuation, SteeringError, SteeringLaw};
-use crate::unicycle::{Pose, Velocity};
+use crate::park::unicycle::{Pose, Velocity};
 
 /// The integration step, s (under a hold, the longest step up to it that divides the
 /// period).
