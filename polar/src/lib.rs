@@ -1,10 +1,13 @@
-//! The `polar` program's library: the paper's experiments, summaries, figures,
-//! region-of-attraction sweeps, run-time declarations and parking, over the systems
-//! declared in the [`systems`] crate.
+//! The `polar` program's library, by wings: [`reproduce`] (the paper's experiments,
+//! figures and summaries), [`park`] (a differential-drive robot and the steering laws it
+//! is compared with), [`sweep`] (regions of attraction), [`sampled`] (sampled-data
+//! control) and [`plot`] (every figure), over the systems declared in the [`systems`]
+//! crate.
 //!
 //! The declarations themselves live in `systems`, which depends on controller-core and
-//! controller-macros alone; this crate adds the simulation catalogue, the plotting, the
-//! sweeps and the interpreter of declarations read at run time.
+//! controller-macros alone. The catalogue of experiments, the run-time declarations, the
+//! settings and the summaries come from controller-runtime, which the Python front
+//! shares, and are re-exported here under the paths the program has used.
 //!
 //! # Example
 //!
@@ -24,6 +27,9 @@ pub mod reproduce;
 pub mod sampled;
 pub mod sweep;
 pub mod table;
+
+/// The steering laws `polar park --compare` drives, under the path they have had.
+pub use park::steering;
 
 // the run-time layer the Python front shares, under the paths the program has used
 pub use controller_runtime::{
