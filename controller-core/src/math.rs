@@ -175,10 +175,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn single_precision_matches_std() {
-        assert_eq!(super::f32::powi(1.5, 3), 1.5f32.powi(3));
-        assert_eq!(super::f32::sqrt(2.0), 2.0f32.sqrt());
-        assert_eq!(super::f32::atan2(1.0, -1.0), 1.0f32.atan2(-1.0));
+    fn single_precision_takes_known_values() {
+        use core::f32::consts::{FRAC_PI_4, SQRT_2};
+        // with std these are std's, without it libm's: both must round to these
+        assert_eq!(super::f32::powi(1.5, 3), 3.375);
+        assert_eq!(super::f32::sqrt(2.0), SQRT_2);
+        let atan2 = super::f32::atan2;
+        approx::assert_relative_eq!(
+            atan2(1.0, -1.0),
+            3.0 * FRAC_PI_4,
+            max_relative = 2.0 * f32::EPSILON
+        );
+        approx::assert_relative_eq!(
+            atan2(-1.0, 0.0),
+            -2.0 * FRAC_PI_4,
+            max_relative = 2.0 * f32::EPSILON
+        );
     }
 
     #[test]

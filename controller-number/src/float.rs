@@ -173,9 +173,12 @@ mod tests {
 
     #[test]
     fn reciprocal_trigonometry() {
-        let x = 0.7f64;
-        assert_eq!(Number::cot(x), 1.0 / x.tan());
-        assert_eq!(Number::sec(x), 1.0 / x.cos());
-        assert_eq!(Number::csc(x), 1.0 / x.sin());
+        use core::f64::consts::{FRAC_PI_3, FRAC_PI_4, FRAC_PI_6};
+        let close = |a: f64, b: f64| approx::relative_eq!(a, b, max_relative = 4.0 * f64::EPSILON);
+        assert!(close(Number::cot(FRAC_PI_4), 1.0));
+        assert!(close(Number::cot(FRAC_PI_3), 1.0 / 3f64.sqrt()));
+        assert!(close(Number::sec(FRAC_PI_3), 2.0));
+        assert!(close(Number::csc(FRAC_PI_6), 2.0));
+        assert!(close(Number::csc(-FRAC_PI_6), -2.0));
     }
 }

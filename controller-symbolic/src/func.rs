@@ -353,17 +353,51 @@ mod tests {
         }
     }
 
+    /// Each function's compiled entry at a point where its value is known in closed
+    /// form: every row needs one, so a new function comes with its own.
     #[test]
-    fn entries_compute_what_apply_computes() {
+    fn entries_compute_known_values() {
+        use core::f64::consts::{E, FRAC_PI_3, FRAC_PI_4, FRAC_PI_6, LN_2, SQRT_2};
+        let phi = (1.0 + 5f64.sqrt()) / 2.0;
+        let known: &[(&str, f64, f64)] = &[
+            ("sin", FRAC_PI_6, 0.5),
+            ("cos", FRAC_PI_3, 0.5),
+            ("tan", FRAC_PI_4, 1.0),
+            ("cot", FRAC_PI_4, 1.0),
+            ("sec", FRAC_PI_3, 2.0),
+            ("csc", FRAC_PI_6, 2.0),
+            ("asin", 0.5, FRAC_PI_6),
+            ("acos", 0.5, FRAC_PI_3),
+            ("atan", 1.0, FRAC_PI_4),
+            // sinh ln φ = 1/2, cosh ln φ = √5/2, tanh ln 2 = 3/5
+            ("sinh", phi.ln(), 0.5),
+            ("cosh", phi.ln(), 5f64.sqrt() / 2.0),
+            ("tanh", LN_2, 0.6),
+            ("asinh", 0.75, LN_2),
+            ("acosh", 1.25, LN_2),
+            ("atanh", 0.6, LN_2),
+            ("exp", 1.0, E),
+            ("ln", E, 1.0),
+            ("log2", 8.0, 3.0),
+            ("log10", 1e-3, -3.0),
+            ("sqrt", 2.0, SQRT_2),
+            ("cbrt", -27.0, -3.0),
+            ("abs", -2.5, 2.5),
+            ("signum", -0.3, -1.0),
+        ];
         for row in UNARY {
-            let x = 0.37;
-            assert_eq!(
-                (row.entry)(x).to_bits(),
-                row.func.apply(x).to_bits(),
-                "{}",
-                row.name
-            );
+            let &(_, x, expected) = known
+                .iter()
+                .find(|(name, ..)| *name == row.name)
+                .unwrap_or_else(|| panic!("no known value of {}", row.name));
+            let value = (row.entry)(x);
+            approx::assert_relative_eq!(value, expected, max_relative = 4.0 * f64::EPSILON);
         }
-        assert_eq!((Func2::Atan2.row().entry)(1.0, -2.0), 1f64.atan2(-2.0));
+        approx::assert_relative_eq!(
+            (Func2::Atan2.row().entry)(1.0, -1.0),
+            3.0 * FRAC_PI_4,
+            max_relative = f64::EPSILON
+        );
+        assert_eq!((Func2::Powf.row().entry)(4.0, 1.5), 8.0);
     }
 }

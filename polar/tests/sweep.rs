@@ -135,16 +135,25 @@ fn polar_sweep_runs_end_to_end() {
     let sweeps = json["sweeps"].as_array().unwrap();
     assert_eq!(sweeps.len(), 4);
     for report in sweeps {
-        let counts = report["counts"].as_object().unwrap();
-        let sum: u64 = counts.values().map(|v| v.as_u64().unwrap()).sum();
-        assert_eq!(sum, 36);
         let stem = format!(
             "{}_{}",
             report["system"].as_str().unwrap(),
             report["law"].as_str().unwrap()
         );
         assert!(dir.join(format!("{stem}.svg")).exists(), "{stem}");
-        assert!(dir.join(format!("{stem}.csv")).exists(), "{stem}");
+        // the CSV's rows, tallied by category, are the JSON's counts
+        let csv = std::fs::read_to_string(dir.join(format!("{stem}.csv"))).unwrap();
+        let mut tally = std::collections::BTreeMap::<String, u64>::new();
+        for row in csv.lines().skip(1) {
+            *tally
+                .entry(row.split(',').nth(7).unwrap().to_owned())
+                .or_default() += 1;
+        }
+        let counts = report["counts"].as_object().unwrap();
+        for (category, count) in counts {
+            let rows = tally.get(category).copied().unwrap_or(0);
+            assert_eq!(rows, count.as_u64().unwrap(), "{stem}: {category}");
+        }
     }
     assert!(json["wall_time_s"].as_f64().unwrap() > 0.0);
 }

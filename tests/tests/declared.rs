@@ -2,7 +2,7 @@
 //! polar/specs/*.polar, derived and interpreted, against the code `polar_controller!`
 //! generates for the same declaration, and the errors a file's mistakes get.
 
-use approx::{assert_abs_diff_eq, relative_eq};
+use approx::{assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use controller_core::{ControlError, ControlledSystem, Gains, PolarSystem};
 use polar::declared::{self, Declared};
 use polar::ReadError;
@@ -184,10 +184,25 @@ fn nesting_two_thousand_deep_is_read_and_its_law_evaluated() {
             close.repeat(2000)
         )
     };
-    for text in [deep("(", ")"), deep("sin(", ")"), deep("-", "")] {
-        let law = declared::parse(&text, "deep.polar").expect("2000 levels are read");
-        let system = Declared::new(law, [3.0, 2.0, 4.0], Gains::PAPER).unwrap();
-        let control = system.control(&[1.0, 4.0, 6.0]).unwrap();
-        assert!(control.u1.is_finite() && control.u2.is_finite());
+    let build = |text: &str| {
+        let law = declared::parse(text, "deep.polar").expect("2000 levels are read");
+        Declared::new(law, [3.0, 2.0, 4.0], Gains::PAPER).unwrap()
+    };
+    let xi = [1.0, 4.0, 6.0];
+    // 2000 brackets, or an even number of minus signs, are the law of the flat text
+    let flat = build(&deep("", "")).control(&xi).unwrap();
+    for text in [deep("(", ")"), deep("-", "")] {
+        let control = build(&text).control(&xi).unwrap();
+        assert_relative_eq!(control.u1, flat.u1, max_relative = 1e-14);
+        assert_relative_eq!(control.u2, flat.u2, max_relative = 1e-14);
     }
+    // sin applied 2000 times, evaluated in g23 as iterated here
+    let system = build(&deep("sin(", ")"));
+    let iterated = (0..2000).fold(xi[0], |s, _| s.sin());
+    assert_relative_eq!(
+        system.g2(&xi)[2],
+        xi[0] + 0.001 * iterated,
+        max_relative = 1e-15
+    );
+    assert!(system.control(&xi).is_ok());
 }

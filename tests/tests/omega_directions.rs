@@ -1,10 +1,9 @@
-//! Ω's end directions are computed twice: by the macro, written out as each system's
-//! `OMEGA_DIRECTIONS` for the generated `control`, and at run time by `Directions::of`,
-//! which the interpreted declarations use. They agree, for the paper's systems, the robots
-//! and arcs through ±π.
+//! Ω's end directions, which the macro writes out as each system's `OMEGA_DIRECTIONS`
+//! for the generated `control`: (cos, sin) of each end of Ω, worked out by hand for the
+//! paper's systems, the robots and arcs through ±π.
 
 use approx::assert_abs_diff_eq;
-use controller_core::angle::{Directions, Omega};
+use controller_core::angle::Directions;
 use controller_macros::polar_controller;
 use systems::robots::hopping::HoppingRobot;
 use systems::robots::unicycle::{UnicycleCircle, UnicycleHalfPlane};
@@ -43,40 +42,52 @@ polar_controller! {
     }
 }
 
-/// The macro's directions `written` against those computed at run time from `omega`.
-fn assert_agree(written: Directions, omega: Omega) {
-    let computed = Directions::of(&omega);
-    for (a, b) in [(written.lo, computed.lo), (written.hi, computed.hi)] {
+const H: f64 = core::f64::consts::FRAC_1_SQRT_2;
+
+/// The macro's directions `written` against the ends of Ω worked out by hand: `lo`, `hi`
+/// as (cos, sin) of each end, and whether the arc is wider than π.
+fn assert_ends(written: Directions, lo: [f64; 2], hi: [f64; 2], wide: bool) {
+    for (a, b) in [(written.lo, lo), (written.hi, hi)] {
         assert_abs_diff_eq!(a[0], b[0], epsilon = 1e-15);
         assert_abs_diff_eq!(a[1], b[1], epsilon = 1e-15);
     }
-    assert_eq!(written.wide, computed.wide, "{omega}");
+    assert_eq!(written.wide, wide);
 }
 
 #[test]
-fn the_papers_systems_directions_agree() {
-    assert_agree(SystemA::OMEGA_DIRECTIONS, SystemA::OMEGA);
-    assert_agree(SystemB::OMEGA_DIRECTIONS, SystemB::OMEGA);
-    assert_agree(SystemA32::OMEGA_DIRECTIONS, SystemA32::OMEGA);
-    assert_agree(SystemB32::OMEGA_DIRECTIONS, SystemB32::OMEGA);
+fn the_papers_systems_directions_are_the_ends_of_omega() {
+    // (−π/2, π/2) and (0, π/2)
+    for a in [SystemA::OMEGA_DIRECTIONS, SystemA32::OMEGA_DIRECTIONS] {
+        assert_ends(a, [0.0, -1.0], [0.0, 1.0], false);
+    }
+    for b in [SystemB::OMEGA_DIRECTIONS, SystemB32::OMEGA_DIRECTIONS] {
+        assert_ends(b, [1.0, 0.0], [0.0, 1.0], false);
+    }
 }
 
 #[test]
-fn the_robots_directions_agree() {
-    assert_agree(
+fn the_robots_directions_are_the_ends_of_omega() {
+    assert_ends(
         UnicycleHalfPlane::OMEGA_DIRECTIONS,
-        UnicycleHalfPlane::OMEGA,
+        [0.0, -1.0],
+        [0.0, 1.0],
+        false,
     );
-    assert_agree(UnicycleCircle::OMEGA_DIRECTIONS, UnicycleCircle::OMEGA);
-    assert_agree(HoppingRobot::OMEGA_DIRECTIONS, HoppingRobot::OMEGA);
+    // (−π, π): the whole circle but the direction −1 itself
+    assert_ends(
+        UnicycleCircle::OMEGA_DIRECTIONS,
+        [-1.0, 0.0],
+        [-1.0, 0.0],
+        true,
+    );
+    // (−π/4, 0)
+    assert_ends(HoppingRobot::OMEGA_DIRECTIONS, [H, -H], [1.0, 0.0], false);
 }
 
 #[test]
-fn directions_of_arcs_through_pi_agree() {
-    assert_agree(ThroughPi::OMEGA_DIRECTIONS, ThroughPi::OMEGA);
-    assert_agree(NarrowThroughPi::OMEGA_DIRECTIONS, NarrowThroughPi::OMEGA);
-    assert_agree(WideThroughPi::OMEGA_DIRECTIONS, WideThroughPi::OMEGA);
-    // both kinds of arc are covered: wider than π and not
-    assert!(Directions::of(&WideThroughPi::OMEGA).wide);
-    assert!(!Directions::of(&NarrowThroughPi::OMEGA).wide);
+fn directions_of_arcs_through_pi_are_the_ends_of_omega() {
+    // (π/2, −π/2), (3π/4, −3π/4) and (−π/4, −3π/4), the last 3π/2 wide
+    assert_ends(ThroughPi::OMEGA_DIRECTIONS, [0.0, 1.0], [0.0, -1.0], false);
+    assert_ends(NarrowThroughPi::OMEGA_DIRECTIONS, [-H, H], [-H, -H], false);
+    assert_ends(WideThroughPi::OMEGA_DIRECTIONS, [H, -H], [-H, -H], true);
 }

@@ -1,5 +1,5 @@
-//! Every state gets an answer: finite controls or a typed error, never a NaN or an
-//! infinity inside `Ok`, never a panic — for the original law (from ξ and from x) and the
+//! Every state gets an answer: finite controls or a typed error, the error the state
+//! calls for where it says which (a non-finite component, ρα = 0), never a panic — for the original law (from ξ and from x) and the
 //! hybrid law in both modes, at 100,000 states per system, inside and outside the
 //! feasible set and on every singular set exactly.
 
@@ -65,15 +65,42 @@ fn state<S: PolarSystem>(system: &S, kind: Kind, xi: [f64; 3], k: i32) -> [f64; 
     }
 }
 
-/// An `Ok` holds finite controls. The generated laws check that themselves before they
-/// return `Ok`, so for them this is the no-panic test it reads as; the hybrid law's local
-/// mode (49), u1 = −(k1/g11) x1, is written by hand, and this is its finiteness test.
+/// An `Ok` holds finite controls. The laws check that themselves before they return
+/// `Ok`, so this half is the no-panic test it reads as.
 fn assert_answer(answer: Result<Control, ControlError>, xi: [f64; 3]) {
     if let Ok(control) = answer {
         assert!(
             control.u1.is_finite() && control.u2.is_finite(),
             "{control:?} at {xi:?}"
         );
+    }
+}
+
+/// The error a state must get, where the state alone says which: the first non-finite
+/// component, or ρα = 0 off the target itself.
+fn expected_error(kind: Kind, xi: [f64; 3]) -> Option<ControlError> {
+    if let Some(index) = xi.iter().position(|v| !v.is_finite()) {
+        return Some(ControlError::NonFiniteState {
+            index,
+            value: xi[index],
+        });
+    }
+    (matches!(kind, Kind::OnTarget) && xi[0] != TARGET[0]).then_some(ControlError::RhoAlphaZero)
+}
+
+/// The law from ξ refuses a state of `kind` with the error the state calls for (in f64:
+/// a single-precision law sees other components overflow).
+fn assert_refused_as_expected<S: PolarSystem>(system: &S, kind: Kind, xi: [f64; 3]) {
+    let Some(expected) = expected_error(kind, xi) else {
+        return;
+    };
+    match (system.control(&xi), expected) {
+        // NaN ≠ NaN: compare the variant and the index
+        (
+            Err(ControlError::NonFiniteState { index, .. }),
+            ControlError::NonFiniteState { index: want, .. },
+        ) => assert_eq!(index, want, "at {xi:?}"),
+        (got, want) => assert_eq!(got, Err(want), "at {xi:?}"),
     }
 }
 
@@ -86,7 +113,6 @@ fn assert_every_law_answers<S: PolarSystem>(system: &S, xi: [f64; 3]) {
     for mode in [Mode::Polar, Mode::Local] {
         assert_answer(hybrid.control(&xi, Some(mode)), xi);
     }
-    let _ = system.polar(&xi);
 }
 
 proptest! {
@@ -97,6 +123,7 @@ proptest! {
         let system = SystemA::new(TARGET, Gains::PAPER).unwrap();
         let at = state(&system, kind, xi, k);
         assert_every_law_answers(&system, at);
+        assert_refused_as_expected(&system, kind, at);
         // on either singular line, at an ordinary distance, System A is feasible: the
         // answer must be a control, not merely not a NaN
         if matches!(kind, Kind::OnTheLine | Kind::OnTheOppositeLine) && xi[0].abs() < 1e3 && (-30..10).contains(&k) {
@@ -107,7 +134,9 @@ proptest! {
     #[test]
     fn system_b_always_answers(kind in kind(), xi in [component(), component(), component()], k in -60..20i32) {
         let system = SystemB::new(TARGET, Gains::PAPER).unwrap();
-        assert_every_law_answers(&system, state(&system, kind, xi, k));
+        let at = state(&system, kind, xi, k);
+        assert_every_law_answers(&system, at);
+        assert_refused_as_expected(&system, kind, at);
     }
 
     /// The single-precision controllers too: f32 overflows where f64 does not (a state

@@ -6,7 +6,7 @@
 
 use approx::relative_eq;
 use controller_core::simulate::{ClosedLoop, Coordinates, DormandPrince, Output};
-use controller_core::{Control, Gains, PolarSystem};
+use controller_core::{Control, ControlError, Gains, PolarSystem};
 use controller_macros::polar_controller;
 use polar::declared::{self, Declared};
 use systems::{SystemA, SystemB};
@@ -127,12 +127,15 @@ fn below_the_normal_numbers_the_law_is_its_limit_and_at_zero_it_is_zero() {
         );
         assert_eq!(system.control(&target), Ok(zero), "{}", system.name());
         // ρα = 0 elsewhere is still the singularity
-        assert!(system.control_from_error(&[0.1, 0.0, 0.0]).is_err());
+        assert_eq!(
+            system.control_from_error(&[0.1, 0.0, 0.0]),
+            Err(ControlError::RhoAlphaZero)
+        );
     }
 }
 
 /// 10⁴ s from an offset of the target, in the error coordinates (x kept to full relative
-/// precision, down to subnormal): the run never stops, u stays finite, x ends at 0.
+/// precision, down to subnormal): the run never stops, and x and u end at 0.
 fn holds_the_target<S: PolarSystem>(system: &S) {
     let target = system.target();
     let closed_loop = ClosedLoop::new(system).in_coordinates(Coordinates::Error);
@@ -152,9 +155,12 @@ fn holds_the_target<S: PolarSystem>(system: &S) {
         system.name(),
         last.x
     );
-    for sample in &run.samples {
-        assert!(sample.control.u1.is_finite() && sample.control.u2.is_finite());
-    }
+    let u = last.control;
+    assert!(
+        u.u1.abs() < 1e-10 && u.u2.abs() < 1e-10,
+        "{} ends at u = {u:?}",
+        system.name()
+    );
 }
 
 #[test]
