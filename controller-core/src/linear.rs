@@ -187,6 +187,16 @@ mod tests {
     /// floats: independent of any closed form. p changes sign there when k1² > 4d, and p
     /// evaluates to within ~ε·d near the root, where its slope is ~k1, so the root is
     /// found to a few ulps.
+    /// |p(λ)| for p(λ) = λ² + k1 λ + d, relative to the sizes of its terms: ≈ 1e-16 at a
+    /// root, whatever formula gave it.
+    fn residual(lambda: Complex, k1: f64, d: f64) -> f64 {
+        let Complex { re, im } = lambda;
+        let real = re * re - im * im + k1 * re + d;
+        let imaginary = 2.0 * re * im + k1 * im;
+        let size = re * re + im * im + k1 * re.hypot(im) + d;
+        real.hypot(imaginary) / size
+    }
+
     fn small_root_by_bisection(k1: f64, d: f64) -> f64 {
         let p = |x: f64| x * (x + k1) + d;
         let (mut lo, mut hi) = (-2.0 * d / k1, 0.0);
@@ -219,7 +229,7 @@ mod tests {
             let [slow, fast] = Linearization::of(&gains).eigenvalues;
             let exact = small_root_by_bisection(k1, k2 * k2 / c);
             assert_relative_eq!(slow.re, exact, epsilon = 0.0, max_relative = 1e-14);
-            assert_relative_eq!(slow.re * fast.re, k2 * k2 / c, max_relative = 1e-14);
+            assert!(residual(fast, k1, k2 * k2 / c) < 1e-15, "{fast:?}");
             assert_eq!((slow.im, fast.im), (0.0, 0.0));
         }
     }
@@ -277,7 +287,8 @@ mod tests {
         // underdamped (ζ < 1): a complex pair −k1/2 ± i ω0 √(1 − ζ²)
         let [upper, lower] = linear.eigenvalues;
         let damped = linear.omega0 * (1.0 - linear.zeta * linear.zeta).sqrt();
-        assert_relative_eq!(upper.re, -gains.k1 / 2.0);
+        let d = gains.k2 * gains.k2 / gains.c;
+        assert!(residual(upper, gains.k1, d) < 1e-15, "{upper:?}");
         assert_relative_eq!(upper.im, damped, max_relative = 1e-14);
         assert_relative_eq!(lower.im, -damped, max_relative = 1e-14);
     }

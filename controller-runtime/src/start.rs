@@ -128,7 +128,10 @@ mod tests {
         assert_relative_eq!(side.at_start, -1.0 / (1.0 + 0.0625), max_relative = 1e-14);
         assert_relative_eq!(side.at_target, 6.0 / 82.0, max_relative = 1e-14);
         // ξ1 = 0 lies on the surface itself: the side of neither
-        assert!(target_side(&system, &[0.0, 4.0, 6.0]).is_err());
+        assert_eq!(
+            target_side(&system, &[0.0, 4.0, 6.0]).unwrap_err().at_start,
+            0.0
+        );
     }
 
     #[test]
@@ -150,7 +153,7 @@ mod tests {
         .unwrap();
         let system = Declared::new(law, TARGET, Gains::PAPER).unwrap();
         assert_eq!(target_side(&system, &[1.5, 4.0, 6.0]), Ok(()));
-        assert!(target_side(&system, &[0.5, 4.0, 6.0]).is_err());
+        assert!(target_side(&system, &[0.5, 4.0, 6.0]).unwrap_err().at_start < 0.0);
         let simulation = Simulation {
             xi0: [0.5, 4.0, 6.0],
             ..crate::experiments::catalogue()[0].simulation

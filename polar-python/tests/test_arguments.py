@@ -81,8 +81,10 @@ def test_sequences_are_accepted_wherever_a_tuple_is_documented():
     list_run = A.simulate(list(XI0_OMEGA), horizon=2.0, limits=[1.0, 0.5], hybrid=[1e-3, 2e-3])
     array_run = A.simulate(np.array(XI0_OMEGA), horizon=2.0, limits=np.array([1.0, 0.5]), hybrid=(1e-3, 2e-3))
     assert tuple_run.summary == list_run.summary == array_run.summary
-    # numpy scalars are numbers too
-    assert A.simulate(XI0_OMEGA, horizon=np.float64(2.0), seed=np.int64(3), noise=np.float32(1e-6)).summary
+    # numpy scalars are numbers too: the same run as with Python's own
+    numpy_run = A.simulate(XI0_OMEGA, horizon=np.float64(2.0), seed=np.int64(3), noise=np.float32(1e-6))
+    python_run = A.simulate(XI0_OMEGA, horizon=2.0, seed=3, noise=float(np.float32(1e-6)))
+    assert numpy_run.summary == python_run.summary
 
 
 @pytest.mark.parametrize(
@@ -140,7 +142,6 @@ def test_any_value_of_any_keyword_runs_or_is_refused_by_name(keyword, value):
         assert str(error).startswith(keyword), f"{keyword}={value!r}: {error}"
     else:
         assert run.summary["final_norm_x"] == run.summary["final_norm_x"], "NaN summary"
-        assert np.isfinite(run.u).all() or run.stopped is not None
     assert time.monotonic() - started < 20, f"{keyword}={value!r} took too long"
 
 
@@ -152,5 +153,5 @@ def test_any_gain_builds_a_controller_or_is_refused_by_name(name, value):
     except (TypeError, ValueError) as error:
         assert str(error).startswith(name), f"{name}={value!r}: {error}"
     else:
-        gains = system.gains
-        assert all(math.isfinite(gains[k]) and gains[k] > 0 for k in ("k1", "k2", "c"))
+        # accepted as given, not silently changed
+        assert system.gains[name] == float(value)

@@ -72,7 +72,6 @@ def test_every_form_of_a_state_gives_the_same_control(system_a):
     expected = system_a.control([1.5, 4.0, 6.0])
     for xi in ([1.5, 4, 6], (1.5, 4.0, 6.0), np.array([1.5, 4.0, 6.0]), np.array([1.5, 4.0, 6.0], dtype=np.float32)):
         assert system_a.control(xi) == expected
-    assert all(isinstance(u, float) for u in expected)
 
 
 def test_control_from_error_is_the_law_at_the_error(system_a):

@@ -6,6 +6,7 @@ import subprocess
 
 import numpy as np
 import pytest
+from numpy.testing import assert_allclose
 
 import polar_controller as pc
 from conftest import PARAMETRISED, SPECS, TARGET, spec_text
@@ -120,14 +121,16 @@ def test_a_declaration_without_a_check_block_cannot_be_checked():
         system.check()
 
 
-def test_nesting_two_thousand_deep_is_read():
-    text = (
-        "struct Deep { state: [xi1, xi2, xi3], g1: [1, 0, 0], g2: [0, 1, xi1 + 0.001 * %sxi1%s], "
-        "gamma: |a, b| tan(b) - tan(a), omega: (-PI / 2, PI / 2) }" % ("sin(" * 2000, ")" * 2000)
-    )
-    system = pc.System.from_spec(text, TARGET)
-    u1, u2 = system.control([1.0, 4.0, 6.0])
-    assert math.isfinite(u1) and math.isfinite(u2)
+def test_nesting_two_thousand_deep_is_read_as_the_flat_text():
+    def deep(opening, closing):
+        return (
+            "struct Deep { state: [xi1, xi2, xi3], g1: [1, 0, 0], g2: [0, 1, xi1 + 0.001 * %sxi1%s], "
+            "gamma: |a, b| tan(b) - tan(a), omega: (-PI / 2, PI / 2) }" % (opening * 2000, closing * 2000)
+        )
+
+    nested = pc.System.from_spec(deep("(", ")"), TARGET).control([1.0, 4.0, 6.0])
+    flat = pc.System.from_spec(deep("", ""), TARGET).control([1.0, 4.0, 6.0])
+    assert_allclose(nested, flat, rtol=1e-14)
 
 
 def test_a_truncated_declaration_names_the_bracket_left_open():

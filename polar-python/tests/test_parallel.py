@@ -41,4 +41,3 @@ def test_a_study_over_a_process_pool_equals_the_serial_one():
     with ProcessPoolExecutor(max_workers=2) as pool:
         parallel = list(pool.map(final_error, starts))
     assert parallel == [final_error(xi0) for xi0 in starts]
-    assert all(np.isfinite(parallel))

@@ -131,11 +131,11 @@ def test_an_infeasible_start_raises_control_error(system_a, system_b):
 
 
 @pytest.mark.parametrize("make", [lambda: pc.SystemA(TARGET), lambda: pc.System.from_spec(spec_text("system_b.polar"), TARGET)], ids=["A", "spec-B"])
-def test_a_run_of_ten_thousand_seconds_stays_finite_at_the_target(make):
+def test_a_run_of_ten_thousand_seconds_ends_at_the_target(make):
     run = make().simulate(XI0_OMEGA, horizon=1e4, every=100.0)
     assert run.stopped is None
-    assert np.isfinite(run.u).all()
     assert np.abs(run.x[-1]).max() < 1e-12, run.x[-1]
+    assert np.abs(run.u[-1]).max() < 1e-10, run.u[-1]
 
 
 def test_the_law_is_zero_at_the_equilibrium(system_a):

@@ -192,7 +192,11 @@ fn a_certificate_verifies_and_every_forgery_is_caught() {
     // a smaller set than the region
     let mut shrunk = certificate.clone();
     shrunk.conditions[0].set.hi[0] = 1.5;
-    assert!(verify(&text, &shrunk).is_err());
+    let refused = verify(&text, &shrunk).unwrap_err();
+    assert!(
+        refused.contains("the set is neither a `check` region"),
+        "{refused}"
+    );
     // a condition left out
     let mut partial = certificate.clone();
     partial.conditions.retain(|e| e.tag != "rank");

@@ -97,8 +97,9 @@ fn the_closed_loop_reorients_the_body_and_keeps_the_angular_momentum_zero() {
         "‖x(15)‖ = {:e}",
         last.error_norm()
     );
-    // I θ̇ + m (l + d)² (θ̇ + ψ̇) = 0 along the run, with the rates ξ̇ = g1 u1 + g2 u2
-    // of the recorded controls, and l stays clear of the end of the region, l + d = 0
+    // the declared fields conserve I θ̇ + m (l + d)² (θ̇ + ψ̇) = 0 at every state the run
+    // visits (a check of g23, whatever the controls), and l stays clear of the end of the
+    // region, l + d = 0
     for sample in &run.samples {
         let [l, _, _] = sample.xi;
         assert!(l + d > 0.1, "l + d = {} at t = {}", l + d, sample.t);

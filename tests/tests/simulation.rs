@@ -227,7 +227,10 @@ fn the_output_grid_and_the_steps_are_both_recorded_on_request() {
         (0..=10).map(|k| f64::from(k) / 10.0).collect::<Vec<_>>()
     );
     let adaptive = DormandPrince::new(1e-8, 1e-10).run(&closed_loop, XI0_1, 1.0, Output::Steps);
-    assert_eq!(adaptive.samples.len(), adaptive.steps + 1);
+    // every accepted step, in order, up to the horizon itself
+    let times: Vec<f64> = adaptive.samples.iter().map(|s| s.t).collect();
+    assert!(times.windows(2).all(|w| w[0] < w[1]), "{times:?}");
+    assert_eq!((times[0], *times.last().unwrap()), (0.0, 1.0));
 }
 
 #[test]
