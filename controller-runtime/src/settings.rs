@@ -259,16 +259,26 @@ fn period_of(hold: Option<Hold>) -> f64 {
     hold.map_or(f64::INFINITY, |hold| hold.period())
 }
 
-/// `value` if positive and finite.
-fn positive(setting: Setting, value: f64) -> Result<f64, SettingError> {
+/// `value` if positive and finite; else what is wrong, to follow the setting's name
+/// (the one rule for every positive setting, here and in the app's other commands).
+///
+/// # Errors
+///
+/// `must be positive and finite, got …`.
+pub fn must_be_positive(value: f64) -> Result<f64, String> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(SettingError::new(
-            setting,
-            format!("must be positive and finite, got {}", Readable(value)),
+        Err(format!(
+            "must be positive and finite, got {}",
+            Readable(value)
         ))
     }
+}
+
+/// `value` if positive and finite.
+fn positive(setting: Setting, value: f64) -> Result<f64, SettingError> {
+    must_be_positive(value).map_err(|message| SettingError::new(setting, message))
 }
 
 /// An interval that fits the horizon at least once, the refusal naming the horizon when

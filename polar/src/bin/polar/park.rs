@@ -11,6 +11,7 @@ use polar::park::steering::{self, Actuation, Law, VelocityLimits, STEP};
 use polar::park::unicycle::Pose;
 use polar::park::{Manoeuvre, Parking};
 use polar::plot;
+use polar::settings::must_be_positive;
 
 use crate::args::Vector3;
 use crate::compare;
@@ -139,20 +140,10 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
 /// A horizon that is positive and, at the drive's step, at most [`MAX_STEPS`] steps; a
 /// sampling period within the horizon.
 pub(crate) fn bound_the_drive(horizon: f64, sample_period: Option<f64>) -> Result<(), Failure> {
-    if !(horizon.is_finite() && horizon > 0.0) {
-        return Err(Failure::Usage(format!(
-            "--horizon must be positive and finite, got {}",
-            Readable(horizon)
-        )));
-    }
+    must_be_positive(horizon).map_err(|why| Failure::Usage(format!("--horizon {why}")))?;
     let mut step = STEP;
     if let Some(period) = sample_period {
-        if !(period.is_finite() && period > 0.0) {
-            return Err(Failure::Usage(format!(
-                "--sample-period must be positive and finite, got {}",
-                Readable(period)
-            )));
-        }
+        must_be_positive(period).map_err(|why| Failure::Usage(format!("--sample-period {why}")))?;
         if period > horizon {
             return Err(Failure::Usage(format!(
                 "--sample-period {} s is longer than the horizon {} s",

@@ -13,6 +13,7 @@ use controller_core::{ControlledSystem, Readable};
 use polar::declared::{self, Declared};
 use polar::experiments::SystemKind;
 use polar::plot;
+use polar::settings::must_be_positive;
 use polar::sweep::{
     law_name, sweep, sweep_system, time_span, Category, Grid, Plane, Settings, SettingsJson, Sweep,
     SweepJson,
@@ -160,14 +161,7 @@ fn sweep_all(args: &Args, grid: &Grid, settings: &Settings, hybrid: Hybrid) -> R
 /// The grid, the settings and the hybrid switch the flags describe.
 fn configuration(args: &Args) -> Result<(Grid, Settings, Hybrid), Failure> {
     let positive = |name: &str, value: f64| {
-        if value.is_finite() && value > 0.0 {
-            Ok(value)
-        } else {
-            Err(Failure::Usage(format!(
-                "--{name} must be positive and finite, got {}",
-                Readable(value)
-            )))
-        }
+        must_be_positive(value).map_err(|why| Failure::Usage(format!("--{name} {why}")))
     };
     if args.jobs.is_some_and(|jobs| jobs.get() > MAX_JOBS) {
         return Err(Failure::Usage(format!(
