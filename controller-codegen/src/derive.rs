@@ -103,10 +103,22 @@ fn bounded(system: &mut System, parts: &Quantities) -> Bounded {
     }
 }
 
+/// The names of a control method's polar stage, in the order of
+/// [`MethodRoots::polar`]: the local names the Rust and C emitters give them.
+pub(crate) const POLAR_NAMES: [&str; 7] = [
+    "rho_alpha",
+    "rho_beta",
+    "cos_beta_alpha",
+    "x2",
+    "x3",
+    "g22",
+    "g23",
+];
+
 /// The roots a control method computes: first the polar coordinates and the vectors
 /// the feasibility checks need, then the law.
 pub(crate) struct MethodRoots {
-    /// ρα, ρβ, cos(β − α), x2, x3, g22, g23.
+    /// ρα, ρβ, cos(β − α), x2, x3, g22, g23: named by [`POLAR_NAMES`].
     pub(crate) polar: [ExprId; 7],
     /// u1, u2, h1 g11, ∂γ/∂β.
     pub(crate) law: [ExprId; 4],

@@ -7,7 +7,7 @@ use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::assumptions;
-use crate::derive::Derivation;
+use crate::derive::{Derivation, POLAR_NAMES};
 use crate::docs;
 
 /// A hygienic local name: never clashes with the user's names, nor they with it.
@@ -376,17 +376,6 @@ fn control_inputs(law: &Derivation, measured: Measured, input: &Ident) -> Inputs
         }
     }
 }
-
-/// The local names of the polar stage's outputs (the C export's too).
-pub(crate) const POLAR_NAMES: [&str; 7] = [
-    "rho_alpha",
-    "rho_beta",
-    "cos_beta_alpha",
-    "x2",
-    "x3",
-    "g22",
-    "g23",
-];
 
 /// A control method's code in two stages: the polar coordinates and the vectors the
 /// feasibility checks test, then `law_roots` (computed only once the checks pass), in an

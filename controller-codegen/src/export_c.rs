@@ -13,7 +13,7 @@ use controller_symbolic::{ExprId, Scalar};
 
 use crate::assumptions::snake_case;
 use crate::derive::Derivation;
-use crate::expand::POLAR_NAMES;
+use crate::derive::POLAR_NAMES;
 
 /// A declaration exported as C: `<stem>.h` and `<stem>.c`.
 #[derive(Clone, Debug)]
