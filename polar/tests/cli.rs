@@ -512,17 +512,23 @@ fn park_compare_tabulates_every_law_and_draws_their_paths() {
     let output = polar(&["park", "--compare", "--out", dir.to_str().unwrap()]);
     assert!(output.status.success(), "{}", stderr(&output));
     let text = stdout(&output);
-    // two tables, unlimited and limited: a header, a separator and 4 manoeuvres × 5 laws
+    // two tables, unlimited and limited: a header, a separator and 4 manoeuvres × 7 laws
     assert_eq!(
         text.lines().filter(|l| l.starts_with('|')).count(),
-        44,
+        60,
         "{text}"
     );
     assert!(
         text.contains("Within |v| ≤ 1 m/s, |ω| ≤ 1 rad/s:"),
         "{text}"
     );
-    assert!(text.contains("| Aicardi et al. 1995 |"), "{text}");
+    for law in [
+        "| Aicardi et al. 1995 |",
+        "| VFO (Michałek, Kozłowski 2010) |",
+        "| Park–Kuipers (Nav2 graceful) |",
+    ] {
+        assert!(text.contains(law), "{law} in {text}");
+    }
     assert!(text.contains("not defined: β0"), "{text}");
     let svg = std::fs::read_to_string(dir.join("compare.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("<polyline"));

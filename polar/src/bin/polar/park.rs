@@ -28,13 +28,17 @@ pub(crate) struct Args {
     #[arg(long, allow_hyphen_values = true, required_unless_present = "compare")]
     to: Option<Vector3>,
     /// Instead of one manoeuvre, compare the laws (the paper's by both routes, Aicardi et
-    /// al. 1995, the textbook linear law) on the four manoeuvres of docs/robot.md: print
-    /// their table and write compare.svg.
+    /// al. 1995, the textbook linear law, VFO, Park–Kuipers as Nav2 runs it) on the four
+    /// manoeuvres of docs/robot.md: print their table and write compare.svg.
     #[arg(long, conflicts_with_all = ["from", "to"])]
     compare: bool,
-    /// How long to drive, s.
-    #[arg(long, default_value_t = 30.0)]
-    horizon: f64,
+    /// With --compare, also write every row of both tables to FILE as JSON.
+    #[arg(long, value_name = "FILE", requires = "compare")]
+    json: Option<PathBuf>,
+    /// How long to drive, s (30 s for one manoeuvre, 60 s with --compare: Park–Kuipers
+    /// at Nav2's speeds needs up to 40 s).
+    #[arg(long)]
+    horizon: Option<f64>,
     /// The largest |v|, m/s (with --limit-omega): both inputs scaled by one factor, which
     /// keeps the path and re-times it. With --compare, the limits of its second table
     /// (1 m/s unless given).
@@ -59,7 +63,10 @@ const PARKED: f64 = 1e-3;
 const MAX_STEPS: f64 = 1e7;
 
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {
-    bound_the_drive(args.horizon, args.sample_period)?;
+    let horizon = args
+        .horizon
+        .unwrap_or(if args.compare { 60.0 } else { 30.0 });
+    bound_the_drive(horizon, args.sample_period)?;
     let hold = args
         .sample_period
         .map(|period| {
@@ -75,7 +82,13 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             Some(limits) => limits,
             None => VelocityLimits::new(1.0, 1.0)?,
         };
-        return Ok(compare::run(&args.out, args.horizon, hold, limits)?);
+        return Ok(compare::run(
+            &args.out,
+            horizon,
+            hold,
+            limits,
+            args.json.as_deref(),
+        )?);
     }
     let (Some(from), Some(to)) = (args.from, args.to) else {
         return Err(Failure::Usage(
@@ -88,7 +101,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             from: pose(from),
             to: pose(to),
             gains: Gains::PAPER,
-            horizon: args.horizon,
+            horizon,
         }
         .drive()
         .map_err(|e| Failure::Usage(format!("--from {} --to {}: {e}", from, to)))?,
@@ -101,7 +114,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             };
             let actuation = Actuation { limits, hold };
             let run = manoeuvre
-                .drive_through(Law::ChainedForm, args.horizon, &actuation)
+                .drive_through(Law::ChainedForm, horizon, &actuation)
                 .map_err(|e| Failure::Usage(format!("--from {} --to {}: {e}", from, to)))?;
             Parking::from(&run)
         }
@@ -130,7 +143,7 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
         (None, None) => Err(Failure::Missed(format!(
             "the robot is not within {PARKED:e} of the goal by the horizon, {} s (final pose \
              error {:.2e}): give a longer --horizon",
-            args.horizon,
+            horizon,
             parking.final_error()
         ))),
         (None, Some(_)) => Ok(()),

@@ -8,8 +8,8 @@ use controller_core::Gains;
 
 use super::drive::{drive, Run};
 use super::{
-    Actuation, Aicardi, AicardiGains, ChainedRoute, Direct, SteeringError, SteeringLaw, Textbook,
-    TextbookGains,
+    Actuation, Aicardi, AicardiGains, ChainedRoute, Direct, ParkKuipers, ParkKuipersGains,
+    SteeringError, SteeringLaw, Textbook, TextbookGains, Vfo, VfoGains,
 };
 use crate::park::unicycle::Pose;
 use systems::robots::unicycle::{UnicycleCircle, UnicycleHalfPlane};
@@ -27,17 +27,37 @@ pub enum Law {
     Aicardi,
     /// The textbook linear law, [`TextbookGains::SIEGWART`].
     Textbook,
+    /// Michałek and Kozłowski's VFO controller, [`VfoGains::PUBLISHED`].
+    Vfo,
+    /// Park and Kuipers' graceful law as Nav2 runs it, [`ParkKuipersGains::NAV2`].
+    ParkKuipers,
 }
 
 impl Law {
     /// Every law, in the table's order.
-    pub const ALL: [Law; 5] = [
+    pub const ALL: [Law; 7] = [
         Law::ChainedForm,
         Law::HalfPlane,
         Law::Circle,
         Law::Aicardi,
         Law::Textbook,
+        Law::Vfo,
+        Law::ParkKuipers,
     ];
+
+    /// The law's key in JSON: polar-chained, polar-direct, polar-circle, aicardi,
+    /// textbook, vfo, park-kuipers.
+    pub fn key(self) -> &'static str {
+        match self {
+            Law::ChainedForm => "polar-chained",
+            Law::HalfPlane => "polar-direct",
+            Law::Circle => "polar-circle",
+            Law::Aicardi => "aicardi",
+            Law::Textbook => "textbook",
+            Law::Vfo => "vfo",
+            Law::ParkKuipers => "park-kuipers",
+        }
+    }
 
     /// The law's name.
     pub fn name(self) -> &'static str {
@@ -47,6 +67,47 @@ impl Law {
             Law::Circle => "polar, direct, Ω = (−π, π)",
             Law::Aicardi => "Aicardi et al. 1995",
             Law::Textbook => "textbook linear (Siegwart)",
+            Law::Vfo => "VFO (Michałek, Kozłowski 2010)",
+            Law::ParkKuipers => "Park–Kuipers (Nav2 graceful)",
+        }
+    }
+
+    /// The law's gains in the comparison, by the names its module gives them.
+    pub fn gains(self) -> Vec<(&'static str, f64)> {
+        match self {
+            Law::ChainedForm | Law::HalfPlane | Law::Circle => {
+                let Gains { k1, k2, m, c } = Gains::PAPER;
+                vec![("k1", k1), ("k2", k2), ("m", f64::from(m)), ("c", c)]
+            }
+            Law::Aicardi => {
+                let AicardiGains { gamma, h, k } = AicardiGains::COMPARISON;
+                vec![("gamma", gamma), ("h", h), ("k", k)]
+            }
+            Law::Textbook => {
+                let TextbookGains {
+                    k_rho,
+                    k_alpha,
+                    k_beta,
+                } = TextbookGains::SIEGWART;
+                vec![("k_rho", k_rho), ("k_alpha", k_alpha), ("k_beta", k_beta)]
+            }
+            Law::Vfo => {
+                let VfoGains { k_p, k_a, eta } = VfoGains::PUBLISHED;
+                vec![("k_p", k_p), ("k_a", k_a), ("eta", eta)]
+            }
+            Law::ParkKuipers => {
+                let g = ParkKuipersGains::NAV2;
+                vec![
+                    ("k_phi", g.k_phi),
+                    ("k_delta", g.k_delta),
+                    ("beta", g.beta),
+                    ("lambda", g.lambda),
+                    ("v_linear_max", g.v_linear_max),
+                    ("v_linear_min", g.v_linear_min),
+                    ("v_angular_max", g.v_angular_max),
+                    ("slowdown_radius", g.slowdown_radius),
+                ]
+            }
         }
     }
 
@@ -73,6 +134,14 @@ impl Law {
                 to.theta,
                 &manoeuvre.start(),
             )?),
+            Law::Vfo => Box::new(Vfo {
+                gains: VfoGains::PUBLISHED,
+                goal_heading: to.theta,
+            }),
+            Law::ParkKuipers => Box::new(ParkKuipers {
+                gains: ParkKuipersGains::NAV2,
+                goal_heading: to.theta,
+            }),
         })
     }
 }
@@ -215,15 +284,17 @@ mod tests {
     fn every_law_parks_on_the_manoeuvres_it_is_defined_for() {
         for manoeuvre in MANOEUVRES {
             for law in Law::ALL {
-                let Ok(run) = manoeuvre.drive(law, 30.0) else {
+                let Ok(run) = manoeuvre.drive(law, 60.0) else {
                     // only the half-plane declaration refuses one: the goal faces −x
                     assert_eq!((law, manoeuvre), (Law::HalfPlane, MANOEUVRES[3]));
                     continue;
                 };
                 assert!(run.stopped.is_none(), "{}: {:?}", law.name(), run.stopped);
                 assert!(run.settling_time(1e-3).is_some(), "{}", law.name());
+                // VFO's position error decays at kp − η = 0.2 /s at its published gains
+                let bound = if law == Law::Vfo { 1e-4 } else { 1e-6 };
                 assert!(
-                    run.final_error() < 1e-6,
+                    run.final_error() < bound,
                     "{}: {:e}",
                     law.name(),
                     run.final_error()
@@ -305,19 +376,26 @@ mod tests {
 
     #[test]
     fn limits_keep_every_law_s_path_and_hold_at_every_step() {
-        let limits = VelocityLimits::new(0.7, 0.9).unwrap();
+        // below Nav2's own 0.5 m/s, so that the limit binds on every law
+        let limits = VelocityLimits::new(0.4, 0.9).unwrap();
         let limited = Actuation {
             limits: Some(limits),
             hold: None,
         };
         for law in Law::ALL {
             let manoeuvre = MANOEUVRES[0];
-            let free = manoeuvre.drive(law, 40.0).unwrap();
-            let slow = manoeuvre.drive_through(law, 40.0, &limited).unwrap();
+            let free = manoeuvre.drive(law, 60.0).unwrap();
+            let slow = manoeuvre.drive_through(law, 60.0, &limited).unwrap();
             // one factor on both inputs re-times the path (docs/theory.md): same length
-            assert_relative_eq!(slow.path_length(), free.path_length(), max_relative = 1e-5);
+            // (to 1e-4: the re-timed run is still creeping in when the horizon ends)
+            let (slow_path, free_path) = (slow.path_length(), free.path_length());
+            assert!(
+                approx::relative_eq!(slow_path, free_path, max_relative = 1e-4),
+                "{}: {slow_path} vs {free_path}",
+                law.name()
+            );
             for step in &slow.steps {
-                assert!(step.velocity.v.abs() <= 0.7 + 1e-12, "{}", law.name());
+                assert!(step.velocity.v.abs() <= 0.4 + 1e-12, "{}", law.name());
                 assert!(step.velocity.omega.abs() <= 0.9 + 1e-12, "{}", law.name());
             }
             let (t_free, t_slow) = (free.settling_time(1e-3), slow.settling_time(1e-3));

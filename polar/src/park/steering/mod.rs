@@ -1,7 +1,9 @@
 //! Feedback laws that park a unicycle, side by side: the paper's polar-representation
 //! law by the chained-form route and declared directly, the Lyapunov-based polar law of
-//! Aicardi et al. (1995) it extends, and the linear polar law of the robotics textbooks
-//! (Siegwart and Nourbakhsh; Corke). docs/robot.md states each law's equations and gains.
+//! Aicardi et al. (1995) it extends, the linear polar law of the robotics textbooks
+//! (Siegwart and Nourbakhsh; Corke), the VFO controller of Michałek and Kozłowski (2010),
+//! and Park and Kuipers' graceful law as Nav2 runs it (2011). docs/robot.md states each
+//! law's equations and gains.
 //!
 //! Every law sees the robot's *offset* from the goal, pose − goal componentwise in the
 //! world's axes (x − xd, y − yd, θ − θd), so that nothing cancels near the goal, and
@@ -28,8 +30,10 @@
 mod aicardi;
 mod compare;
 mod drive;
+mod park_kuipers;
 mod polar;
 mod textbook;
+mod vfo;
 
 use std::fmt;
 
@@ -43,8 +47,10 @@ pub use compare::{
     comparison_table, largest_separation, Law, Manoeuvre, ManoeuvreRuns, MANOEUVRES,
 };
 pub use drive::{drive, Run, Step, STEP};
+pub use park_kuipers::{egocentric, ParkKuipers, ParkKuipersGains};
 pub use polar::{ChainedRoute, Direct};
 pub use textbook::{Textbook, TextbookGains};
+pub use vfo::{Vfo, VfoGains};
 
 /// A feedback law for the unicycle towards the goal it was built for.
 pub trait SteeringLaw {

@@ -1,0 +1,156 @@
+//! `polar park --compare --json`: every law's rows, and the Park–Kuipers rows against the
+//! law integrated here afresh from the paper's formulas as Nav2 composes them.
+
+use std::process::Command;
+
+use approx::assert_relative_eq;
+use serde_json::Value;
+
+const LAWS: [&str; 7] = [
+    "polar-chained",
+    "polar-direct",
+    "polar-circle",
+    "aicardi",
+    "textbook",
+    "vfo",
+    "park-kuipers",
+];
+
+/// The rows of one run of the command, its files in a directory named for `test`.
+fn rows(test: &str) -> Vec<Value> {
+    let dir = std::env::temp_dir().join(format!("polar-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("rows.json");
+    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args(["park", "--compare", "--out"])
+        .arg(&dir)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .expect("polar runs");
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let value: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    value["rows"].as_array().unwrap().clone()
+}
+
+/// The unicycle under Park and Kuipers' law with Nav2's defaults, RK4 at 1 ms for 60 s
+/// from `from` to `to` (x, y, θ): (time to within 1e-3 for good, path length).
+fn park_kuipers_reference(from: [f64; 3], to: [f64; 3]) -> (f64, f64) {
+    let (k_phi, k_delta, beta, lambda) = (2.0, 1.0, 0.4, 2.0);
+    let (v_max, w_max, slowdown) = (0.5, 1.0, 1.5);
+    let wrap = |a: f64| {
+        (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    };
+    let law = |[x, y, theta]: [f64; 3]| -> (f64, f64) {
+        let (dx, dy) = (to[0] - x, to[1] - y);
+        let r = dx.hypot(dy);
+        let sight = (-dy).atan2(dx); // Nav2's line_of_sight
+        let (phi, delta) = (wrap(to[2] + sight), wrap(theta + sight));
+        let kappa = -1.0 / r
+            * (k_delta * (delta - (-k_phi * phi).atan())
+                + (1.0 + k_phi / (1.0 + (k_phi * phi).powi(2))) * delta.sin());
+        let v = (v_max / (1.0 + beta * kappa.abs().powf(lambda)))
+            .min(v_max * r / slowdown)
+            .clamp(0.0, v_max);
+        let w = (kappa * v).clamp(-w_max, w_max);
+        (if kappa != 0.0 { w / kappa } else { v }, w)
+    };
+    let rate = |q: [f64; 3]| {
+        let (v, w) = law(q);
+        ([v * q[2].cos(), v * q[2].sin(), w], v)
+    };
+    let (dt, mut q, mut t) = (1e-3, from, 0.0);
+    let (mut path, mut settled, mut last_v) = (0.0, None, law(from).0);
+    while t < 60.0 - 1e-9 {
+        let (k1, _) = rate(q);
+        let at = |k: [f64; 3], h: f64| [0, 1, 2].map(|i| q[i] + h * k[i]);
+        let (k2, _) = rate(at(k1, dt / 2.0));
+        let (k3, _) = rate(at(k2, dt / 2.0));
+        let (k4, _) = rate(at(k3, dt));
+        q = [0, 1, 2].map(|i| q[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        t += dt;
+        let v = law(q).0;
+        path += 0.5 * (last_v.abs() + v.abs()) * dt;
+        last_v = v;
+        let error = (q[0] - to[0])
+            .abs()
+            .max((q[1] - to[1]).abs())
+            .max(wrap(q[2] - to[2]).abs());
+        match (error <= 1e-3, settled) {
+            (true, None) => settled = Some(t),
+            (false, _) => settled = None,
+            _ => {}
+        }
+    }
+    (settled.expect("settles within 60 s"), path)
+}
+
+#[test]
+fn every_law_has_a_row_per_manoeuvre_unlimited_and_limited() {
+    let rows = rows("rows");
+    for law in LAWS {
+        let of_law: Vec<&Value> = rows.iter().filter(|r| r["law"] == law).collect();
+        assert_eq!(of_law.len(), 8, "{law}");
+        let limited = of_law
+            .iter()
+            .filter(|r| r["limits"] == serde_json::json!([1.0, 1.0]));
+        assert_eq!(limited.count(), 4, "{law}");
+        assert_eq!(
+            of_law.iter().filter(|r| r["limits"].is_null()).count(),
+            4,
+            "{law}"
+        );
+        for row in of_law {
+            for key in [
+                "from",
+                "to",
+                "gains",
+                "tuned",
+                "time_to_1e-3",
+                "path",
+                "max_v",
+                "max_omega",
+                "effort",
+                "final_error",
+            ] {
+                assert!(row.get(key).is_some(), "{law}: no {key}");
+            }
+        }
+    }
+}
+
+#[test]
+fn park_kuipers_rows_are_the_law_integrated_afresh() {
+    let rows = rows("park-kuipers");
+    let manoeuvres = [
+        ([3.0, 2.0, 0.0], [0.0, 0.0, 0.0]),
+        ([0.0, 0.0, 0.0], [2.0, 1.0, 0.5]),
+        ([-1.0, 3.0, 1.2], [1.5, 0.0, 0.0]),
+        ([0.0, 0.0, 3.0], [-2.0, 1.0, -2.6]),
+    ];
+    for (from, to) in manoeuvres {
+        let row = rows
+            .iter()
+            .find(|r| {
+                r["law"] == "park-kuipers"
+                    && r["limits"].is_null()
+                    && r["from"] == serde_json::json!(from)
+                    && r["to"] == serde_json::json!(to)
+            })
+            .expect("the manoeuvre's row");
+        let (time, path) = park_kuipers_reference(from, to);
+        let measured = (
+            row["time_to_1e-3"].as_f64().unwrap(),
+            row["path"].as_f64().unwrap(),
+        );
+        assert_relative_eq!(measured.0, time, max_relative = 0.01);
+        assert_relative_eq!(measured.1, path, max_relative = 0.01);
+        assert!(row["max_v"].as_f64().unwrap() <= 0.5 + 1e-12);
+        assert!(row["max_omega"].as_f64().unwrap() <= 1.0 + 1e-12);
+    }
+}
