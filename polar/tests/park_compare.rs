@@ -154,3 +154,67 @@ fn park_kuipers_rows_are_the_law_integrated_afresh() {
         assert!(row["max_omega"].as_f64().unwrap() <= 1.0 + 1e-12);
     }
 }
+
+#[test]
+fn tune_adds_a_row_per_law_and_manoeuvre_at_stable_tuned_gains() {
+    let dir = std::env::temp_dir().join(format!("polar-tune-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("rows.json");
+    // a short job and two iterations: the wiring, not the optimum
+    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args([
+            "park",
+            "--compare",
+            "--tune",
+            "--iterations",
+            "2",
+            "--horizon",
+            "5",
+        ])
+        .arg("--out")
+        .arg(&dir)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .expect("polar runs");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(
+        stdout.contains("| law | J untuned | J tuned | iterations | tuned gains |"),
+        "{stdout}"
+    );
+    let value: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let tuned: Vec<&Value> = value["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["tuned"] == true)
+        .collect();
+    assert_eq!(tuned.len(), 4 * LAWS.len());
+    for row in tuned {
+        assert_eq!(row["limits"], serde_json::json!([1.0, 1.0]));
+        let gain = |name: &str| row["gains"][name].as_f64().unwrap();
+        match row["law"].as_str().unwrap() {
+            "textbook" => {
+                let (k_rho, k_alpha, k_beta) = (gain("k_rho"), gain("k_alpha"), gain("k_beta"));
+                assert!(k_rho > 0.0 && k_beta < 0.0 && k_alpha > k_rho, "{row}");
+                assert!(k_alpha + 5.0 / 3.0 * k_beta - 2.0 / std::f64::consts::PI * k_rho > 0.0);
+            }
+            "vfo" => {
+                assert!(gain("k_a") > gain("k_p") && (0.0..gain("k_p")).contains(&gain("eta")));
+            }
+            "park-kuipers" => assert!(gain("k_phi") > 0.0 && gain("k_delta") > 0.0),
+            "aicardi" => assert!(gain("gamma") > 0.0 && gain("h") > 0.0 && gain("k") > 0.0),
+            _ => {
+                assert!(
+                    gain("k1") > 0.0 && gain("k2") > 0.0 && gain("c") > 0.0 && gain("m") == 3.0
+                );
+            }
+        }
+    }
+}

@@ -5,38 +5,55 @@ use std::path::Path;
 
 use controller_core::simulate::Hold;
 use polar::park::steering::{
-    comparison_table, Actuation, Law, Manoeuvre, ManoeuvreRuns, Run, SteeringError, VelocityLimits,
-    MANOEUVRES,
+    comparison_table, tune, Actuation, Law, LawGains, Manoeuvre, ManoeuvreRuns, Objective, Run,
+    SteeringError, Tuned, VelocityLimits, MANOEUVRES,
 };
 use polar::plot::{self, PathPanel};
+use rayon::prelude::*;
+
+/// How `--tune` tunes: the weight of the effort and the iterations per law.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Tuning {
+    /// w in J = Σ t₁₀⁻³ + w ∫(v² + ω²) dt.
+    pub(crate) weight: f64,
+    /// Nelder–Mead iterations per law.
+    pub(crate) iterations: u64,
+}
 
 /// The table of every law on every manoeuvre, unlimited, then within `limits` (both
 /// through `hold` if given), and compare.svg of the unlimited paths (the limited ones
-/// are the same paths, re-timed); with `json`, every row of both tables there.
+/// are the same paths, re-timed); with `tuning`, every law tuned within `limits` and its
+/// table at the tuned gains; with `json`, every row of every table there.
 pub(crate) fn run(
     out: &Path,
     horizon: f64,
     hold: Option<Hold>,
     limits: VelocityLimits,
+    tuning: Option<Tuning>,
     json: Option<&Path>,
 ) -> Result<(), String> {
     if !(horizon.is_finite() && horizon > 0.0) {
         return Err(format!("the horizon must be positive, got {horizon}"));
     }
-    let all_runs = |actuation: Actuation| -> Vec<ManoeuvreRuns> {
+    let untuned = Law::ALL.map(Law::untuned_gains);
+    let all_runs = |gains: &[LawGains; 7], actuation: Actuation| -> Vec<ManoeuvreRuns> {
         MANOEUVRES
             .iter()
             .map(|m| {
-                let runs = Law::ALL.map(|law| (law, m.drive_through(law, horizon, &actuation)));
-                (*m, runs.to_vec())
+                let runs = Law::ALL
+                    .iter()
+                    .zip(gains)
+                    .map(|(&law, gains)| (law, m.drive_with(law, gains, horizon, &actuation)));
+                (*m, runs.collect())
             })
             .collect()
     };
-    let runs = all_runs(Actuation { limits: None, hold });
-    let limited = all_runs(Actuation {
+    let within = Actuation {
         limits: Some(limits),
         hold,
-    });
+    };
+    let runs = all_runs(&untuned, Actuation { limits: None, hold });
+    let limited = all_runs(&untuned, within);
     let held = hold.map_or_else(String::new, |h| {
         format!(", (v, ω) held every {} s", h.period())
     });
@@ -44,6 +61,39 @@ pub(crate) fn run(
     print!("{}", comparison_table(&runs));
     println!("\nWithin {limits}{held}:\n");
     print!("{}", comparison_table(&limited));
+    let mut rows: Vec<serde_json::Value> = Vec::new();
+    let mut add_rows = |tables: &[ManoeuvreRuns], gains: &[LawGains; 7], limits, tuned| {
+        for (manoeuvre, laws) in tables {
+            for ((law, run), gains) in laws.iter().zip(gains) {
+                rows.push(json_row(manoeuvre, *law, run, gains, limits, tuned));
+            }
+        }
+    };
+    add_rows(&runs, &untuned, None, false);
+    add_rows(&limited, &untuned, Some(limits), false);
+    if let Some(Tuning { weight, iterations }) = tuning {
+        let objective = Objective {
+            manoeuvres: MANOEUVRES.to_vec(),
+            weight,
+            horizon,
+            limits,
+        };
+        let tuned: Vec<Tuned> = Law::ALL
+            .par_iter()
+            .map(|&law| tune(law, &objective, iterations))
+            .collect::<Result<_, _>>()?;
+        println!(
+            "\nTuned within {limits}, {horizon} s each, for J = Σ (t to 1e-3 + {weight} \
+             ∫(v² + ω²) dt) over the manoeuvres each law is defined for ({iterations} \
+             Nelder–Mead iterations at most):\n"
+        );
+        print!("{}", tuned_table(&tuned));
+        let gains: [LawGains; 7] = std::array::from_fn(|i| tuned[i].tuned.0);
+        let tuned_runs = all_runs(&gains, within);
+        println!("\nAt the tuned gains, within {limits}{held}:\n");
+        print!("{}", comparison_table(&tuned_runs));
+        add_rows(&tuned_runs, &gains, Some(limits), true);
+    }
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let panels: Vec<PathPanel> = runs.iter().map(|(m, laws)| panel(m, laws)).collect();
     let figure = out.join("compare.svg");
@@ -51,13 +101,6 @@ pub(crate) fn run(
     plot::steering_paths(&figure, &title, &panels).map_err(|e| e.to_string())?;
     println!("\n{} written", figure.display());
     if let Some(path) = json {
-        let rows: Vec<serde_json::Value> = (runs.iter().map(|r| (r, None)))
-            .chain(limited.iter().map(|r| (r, Some(limits))))
-            .flat_map(|((manoeuvre, laws), limits)| {
-                laws.iter()
-                    .map(move |(law, run)| json_row(manoeuvre, *law, run, limits))
-            })
-            .collect();
         let text = serde_json::to_string_pretty(&serde_json::json!({ "rows": rows }))
             .map_err(|e| e.to_string())?;
         std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -66,17 +109,44 @@ pub(crate) fn run(
     Ok(())
 }
 
+/// Each law's J untuned and tuned, and its tuned gains.
+fn tuned_table(tuned: &[Tuned]) -> String {
+    let mut table = String::from(
+        "| law | J untuned | J tuned | iterations | tuned gains |\n|---|---|---|---|---|\n",
+    );
+    for t in tuned {
+        let gains: Vec<String> = t
+            .tuned
+            .0
+            .named()
+            .iter()
+            .map(|(name, value)| format!("{name} = {value:.3}"))
+            .collect();
+        table += &format!(
+            "| {} | {:.2} | {:.2} | {} | {} |\n",
+            t.law.name(),
+            t.untuned.1,
+            t.tuned.1,
+            t.iterations,
+            gains.join(", ")
+        );
+    }
+    table
+}
+
 /// One row of `--json`: the law on the manoeuvre, within `limits` or not. A law not
 /// defined for the manoeuvre has null measures and its reason in `error`.
 fn json_row(
     manoeuvre: &Manoeuvre,
     law: Law,
     run: &Result<Run, SteeringError>,
+    gains: &LawGains,
     limits: Option<VelocityLimits>,
+    tuned: bool,
 ) -> serde_json::Value {
     let Manoeuvre { from, to } = manoeuvre;
-    let gains: serde_json::Map<String, serde_json::Value> = law
-        .gains()
+    let gains: serde_json::Map<String, serde_json::Value> = gains
+        .named()
         .into_iter()
         .map(|(name, value)| (name.to_owned(), value.into()))
         .collect();
@@ -85,7 +155,7 @@ fn json_row(
         "from": [from.x, from.y, from.theta],
         "to": [to.x, to.y, to.theta],
         "gains": gains,
-        "tuned": false,
+        "tuned": tuned,
         "limits": limits.map(|l| [l.v(), l.omega()]),
     });
     let measures = match run {

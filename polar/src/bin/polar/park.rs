@@ -32,9 +32,26 @@ pub(crate) struct Args {
     /// manoeuvres of docs/robot.md: print their table and write compare.svg.
     #[arg(long, conflicts_with_all = ["from", "to"])]
     compare: bool,
-    /// With --compare, also write every row of both tables to FILE as JSON.
+    /// With --compare, also write every row of every table to FILE as JSON.
     #[arg(long, value_name = "FILE", requires = "compare")]
     json: Option<PathBuf>,
+    /// With --compare, tune every law's gains for one objective on the four manoeuvres,
+    /// within the limits of the second table: J = Σ (time to 1e-3 + W ∫(v² + ω²) dt), by
+    /// Nelder–Mead, each law's gains kept within its published stability conditions.
+    #[arg(long, requires = "compare")]
+    tune: bool,
+    /// W, the weight of the effort in --tune's objective.
+    #[arg(
+        long,
+        value_name = "W",
+        default_value_t = 0.1,
+        requires = "tune",
+        allow_hyphen_values = true
+    )]
+    weight: f64,
+    /// The most Nelder–Mead iterations per law for --tune.
+    #[arg(long, value_name = "N", default_value_t = 80, requires = "tune")]
+    iterations: u64,
     /// How long to drive, s (30 s for one manoeuvre, 60 s with --compare: Park–Kuipers
     /// at Nav2's speeds needs up to 40 s).
     #[arg(long)]
@@ -82,11 +99,22 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
             Some(limits) => limits,
             None => VelocityLimits::new(1.0, 1.0)?,
         };
+        if !(args.weight.is_finite() && args.weight >= 0.0) {
+            return Err(Failure::Usage(format!(
+                "--weight must be finite and not negative, got {}",
+                Readable(args.weight)
+            )));
+        }
+        let tuning = args.tune.then_some(compare::Tuning {
+            weight: args.weight,
+            iterations: args.iterations,
+        });
         return Ok(compare::run(
             &args.out,
             horizon,
             hold,
             limits,
+            tuning,
             args.json.as_deref(),
         )?);
     }

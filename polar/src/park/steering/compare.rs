@@ -8,8 +8,8 @@ use controller_core::Gains;
 
 use super::drive::{drive, Run};
 use super::{
-    Actuation, Aicardi, AicardiGains, ChainedRoute, Direct, ParkKuipers, ParkKuipersGains,
-    SteeringError, SteeringLaw, Textbook, TextbookGains, Vfo, VfoGains,
+    Actuation, Aicardi, AicardiGains, ChainedRoute, Direct, LawGains, ParkKuipers,
+    ParkKuipersGains, SteeringError, SteeringLaw, Textbook, TextbookGains, Vfo, VfoGains,
 };
 use crate::park::unicycle::Pose;
 use systems::robots::unicycle::{UnicycleCircle, UnicycleHalfPlane};
@@ -72,76 +72,56 @@ impl Law {
         }
     }
 
-    /// The law's gains in the comparison, by the names its module gives them.
-    pub fn gains(self) -> Vec<(&'static str, f64)> {
+    /// The law's gains in the untuned comparison.
+    pub fn untuned_gains(self) -> LawGains {
         match self {
-            Law::ChainedForm | Law::HalfPlane | Law::Circle => {
-                let Gains { k1, k2, m, c } = Gains::PAPER;
-                vec![("k1", k1), ("k2", k2), ("m", f64::from(m)), ("c", c)]
-            }
-            Law::Aicardi => {
-                let AicardiGains { gamma, h, k } = AicardiGains::COMPARISON;
-                vec![("gamma", gamma), ("h", h), ("k", k)]
-            }
-            Law::Textbook => {
-                let TextbookGains {
-                    k_rho,
-                    k_alpha,
-                    k_beta,
-                } = TextbookGains::SIEGWART;
-                vec![("k_rho", k_rho), ("k_alpha", k_alpha), ("k_beta", k_beta)]
-            }
-            Law::Vfo => {
-                let VfoGains { k_p, k_a, eta } = VfoGains::PUBLISHED;
-                vec![("k_p", k_p), ("k_a", k_a), ("eta", eta)]
-            }
-            Law::ParkKuipers => {
-                let g = ParkKuipersGains::NAV2;
-                vec![
-                    ("k_phi", g.k_phi),
-                    ("k_delta", g.k_delta),
-                    ("beta", g.beta),
-                    ("lambda", g.lambda),
-                    ("v_linear_max", g.v_linear_max),
-                    ("v_linear_min", g.v_linear_min),
-                    ("v_angular_max", g.v_angular_max),
-                    ("slowdown_radius", g.slowdown_radius),
-                ]
-            }
+            Law::ChainedForm | Law::HalfPlane | Law::Circle => LawGains::Polar(Gains::PAPER),
+            Law::Aicardi => LawGains::Aicardi(AicardiGains::COMPARISON),
+            Law::Textbook => LawGains::Textbook(TextbookGains::SIEGWART),
+            Law::Vfo => LawGains::Vfo(VfoGains::PUBLISHED),
+            Law::ParkKuipers => LawGains::ParkKuipers(ParkKuipersGains::NAV2),
         }
     }
 
-    fn build(self, manoeuvre: &Manoeuvre) -> Result<Box<dyn SteeringLaw>, SteeringError> {
+    /// The law at `gains` (of its own kind) for `manoeuvre`.
+    fn build(
+        self,
+        manoeuvre: &Manoeuvre,
+        gains: &LawGains,
+    ) -> Result<Box<dyn SteeringLaw>, SteeringError> {
         let Manoeuvre { from, to } = *manoeuvre;
         let target = [wrap(to.theta), to.x, to.y];
-        let gains = Gains::PAPER;
-        Ok(match self {
-            Law::ChainedForm => Box::new(ChainedRoute::new(&from, &to, gains)?),
-            Law::HalfPlane => Box::new(Direct::new(
+        let goal_heading = to.theta;
+        Ok(match (self, *gains) {
+            (Law::ChainedForm, LawGains::Polar(gains)) => {
+                Box::new(ChainedRoute::new(&from, &to, gains)?)
+            }
+            (Law::HalfPlane, LawGains::Polar(gains)) => Box::new(Direct::new(
                 UnicycleHalfPlane::new(target, gains).map_err(SteeringError::Config)?,
                 self.name(),
             )),
-            Law::Circle => Box::new(Direct::new(
+            (Law::Circle, LawGains::Polar(gains)) => Box::new(Direct::new(
                 UnicycleCircle::new(target, gains).map_err(SteeringError::Config)?,
                 self.name(),
             )),
-            Law::Aicardi => Box::new(Aicardi {
-                gains: AicardiGains::COMPARISON,
-                goal_heading: to.theta,
+            (Law::Aicardi, LawGains::Aicardi(gains)) => Box::new(Aicardi {
+                gains,
+                goal_heading,
             }),
-            Law::Textbook => Box::new(Textbook::from_start(
-                TextbookGains::SIEGWART,
-                to.theta,
+            (Law::Textbook, LawGains::Textbook(gains)) => Box::new(Textbook::from_start(
+                gains,
+                goal_heading,
                 &manoeuvre.start(),
             )?),
-            Law::Vfo => Box::new(Vfo {
-                gains: VfoGains::PUBLISHED,
-                goal_heading: to.theta,
+            (Law::Vfo, LawGains::Vfo(gains)) => Box::new(Vfo {
+                gains,
+                goal_heading,
             }),
-            Law::ParkKuipers => Box::new(ParkKuipers {
-                gains: ParkKuipersGains::NAV2,
-                goal_heading: to.theta,
+            (Law::ParkKuipers, LawGains::ParkKuipers(gains)) => Box::new(ParkKuipers {
+                gains,
+                goal_heading,
             }),
+            (law, gains) => unreachable!("{law:?} given the gains of another law: {gains:?}"),
         })
     }
 }
@@ -209,10 +189,45 @@ impl Manoeuvre {
         horizon: f64,
         actuation: &Actuation,
     ) -> Result<Run, SteeringError> {
-        let steering = law.build(self)?;
-        let start = self.start();
-        steering.velocity(&start)?;
-        Ok(drive(steering.as_ref(), self.to, start, horizon, actuation))
+        self.drive_with(law, &law.untuned_gains(), horizon, actuation)
+    }
+
+    /// Drives the manoeuvre under `law` at `gains` (of its own kind, as
+    /// [`Law::untuned_gains`] gives them) for `horizon` seconds, through `actuation`.
+    ///
+    /// # Errors
+    ///
+    /// [`SteeringError`] if the law is not defined for this manoeuvre at the start.
+    pub fn drive_with(
+        &self,
+        law: Law,
+        gains: &LawGains,
+        horizon: f64,
+        actuation: &Actuation,
+    ) -> Result<Run, SteeringError> {
+        let steering = self.build_with(law, gains)?;
+        Ok(drive(
+            steering.as_ref(),
+            self.to,
+            self.start(),
+            horizon,
+            actuation,
+        ))
+    }
+
+    /// The law at `gains` for this manoeuvre, defined at its start.
+    ///
+    /// # Errors
+    ///
+    /// [`SteeringError`] if the law is not defined for this manoeuvre at the start.
+    pub fn build_with(
+        &self,
+        law: Law,
+        gains: &LawGains,
+    ) -> Result<Box<dyn SteeringLaw>, SteeringError> {
+        let steering = law.build(self, gains)?;
+        steering.velocity(&self.start())?;
+        Ok(steering)
     }
 }
 

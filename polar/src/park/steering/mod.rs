@@ -33,6 +33,7 @@ mod drive;
 mod park_kuipers;
 mod polar;
 mod textbook;
+mod tune;
 mod vfo;
 
 use std::fmt;
@@ -50,6 +51,7 @@ pub use drive::{drive, Run, Step, STEP};
 pub use park_kuipers::{egocentric, ParkKuipers, ParkKuipersGains};
 pub use polar::{ChainedRoute, Direct};
 pub use textbook::{Textbook, TextbookGains};
+pub use tune::{tune, LawGains, Objective, Tuned, STOPPED};
 pub use vfo::{Vfo, VfoGains};
 
 /// A feedback law for the unicycle towards the goal it was built for.
