@@ -6,7 +6,7 @@ use crate::derive::{self, Derivation};
 use crate::errors::Errors;
 use crate::{lower, spec, validate};
 
-/// The law of a parsed declaration: resolve → lower → check → derive. The lowering's
+/// The law of a parsed declaration: resolve → lower → validate → derive. The lowering's
 /// errors are reported with the first round of checks, so a mistake in an expression and
 /// one in Ω are seen together.
 pub(crate) fn derive_law(declaration: &Declaration) -> syn::Result<Derivation> {

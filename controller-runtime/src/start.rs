@@ -44,8 +44,9 @@ pub fn target_side<S: PolarSystem>(system: &S, xi0: &[f64; 3]) -> Result<(), Opp
     let h1_g11 = |xi: &[f64; 3]| system.derived(xi).h1 * system.g1(xi)[0];
     let (at_start, at_target) = (h1_g11(xi0), h1_g11(&system.target()));
     let same = (at_start > 0.0 && at_target > 0.0) || (at_start < 0.0 && at_target < 0.0);
-    // a target on the surface (or a NaN there) is the rank condition's failure, not ξ(0)'s
-    if same || at_target == 0.0 || at_target.is_nan() {
+    // a target on the surface (or a NaN there) is the rank condition's failure, not ξ(0)'s;
+    // a NaN at ξ(0) is the law's own error there, which `check` reports
+    if same || at_target == 0.0 || at_target.is_nan() || at_start.is_nan() {
         Ok(())
     } else {
         Err(OppositeSide {

@@ -218,3 +218,69 @@ fn tune_adds_a_row_per_law_and_manoeuvre_at_stable_tuned_gains() {
         }
     }
 }
+
+#[test]
+fn robustness_adds_a_row_per_law_manoeuvre_and_perturbation() {
+    let dir = std::env::temp_dir().join(format!("polar-robustness-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let json = dir.join("rows.json");
+    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args([
+            "park",
+            "--compare",
+            "--robustness",
+            "--runs",
+            "2",
+            "--iterations",
+            "1",
+        ])
+        .args(["--horizon", "4", "--out"])
+        .arg(&dir)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .expect("polar runs");
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(
+        stdout.contains("| law | perturbation | runs | success |"),
+        "{stdout}"
+    );
+    let value: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).unwrap();
+    let rows: Vec<&Value> = value["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r.get("perturbation").is_some())
+        .collect();
+    assert_eq!(rows.len(), LAWS.len() * 4 * 5);
+    for row in &rows {
+        let runs = row["runs"].as_u64().unwrap();
+        // a gain error is the same for every seed: one run
+        let expected = if row["perturbation"].as_str().unwrap().starts_with("gain") {
+            1
+        } else {
+            2
+        };
+        assert_eq!(runs, expected, "{row}");
+        let rate = row["success_rate"].as_f64().unwrap();
+        assert!(
+            (0.0..=1.0).contains(&rate) && (rate * runs as f64).fract() == 0.0,
+            "{row}"
+        );
+        assert_eq!(row["tuned"], true);
+    }
+    let perturbations: std::collections::BTreeSet<&str> = rows
+        .iter()
+        .map(|r| r["perturbation"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        perturbations.into_iter().collect::<Vec<_>>(),
+        ["delay", "gain-0.9", "gain-1.1", "hold", "noise"]
+    );
+}

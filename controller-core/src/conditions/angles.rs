@@ -190,7 +190,7 @@ fn a6_vanishes_at<S: PolarSystem>(
 }
 
 /// A7: |∂γ/∂α| > M2 > 0 and |∂γ/∂β| > M3 > 0 uniformly on each piece of Ω ∪ Ω′ × Ω
-/// (`sys.gamma_dalpha`, `sys.gamma_dbeta`), on the diagonal too: sampled on an `n` × `n`
+/// (`design(α, β).gamma_dalpha`, `.gamma_dbeta`), on the diagonal too: sampled on an `n` × `n`
 /// grid and at the diagonal points α = β, α = β ⊕ π, neither may change sign on a piece
 /// (a sign change proves a zero), and their minima, refined from the lowest samples, must
 /// exceed 1e-6 of their maxima. A zero of γ of order above 1 on the diagonal fails here.
@@ -282,7 +282,7 @@ pub(super) fn piece_samples(omega: Omega, grid: &AngleGrid, piece: &Piece) -> Ve
     samples
 }
 
-/// A8: `sys.sin_over_gamma` is finite with a nonzero limit on the diagonal.
+/// A8: `design(α, β).sin_over_gamma` is finite with a nonzero limit on the diagonal.
 ///
 /// On an `n` × `n` grid it must be finite and equal sin(β − α)/γ(α, β) to 1e-9 (relative)
 /// where |sin(β − α)| > 1e-2. On the diagonal (α = β, and α = β ⊕ π in Ω′) it must be
@@ -316,14 +316,12 @@ pub fn a8_sin_over_gamma_has_a_nonzero_limit<S: PolarSystem>(
 /// Off the diagonal, `sin_over_gamma` is finite and equals the plain quotient. Returns
 /// its magnitude.
 fn a8_matches_quotient<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Violation> {
-    let (value, at) = (
-        sys.design(alpha, beta).sin_over_gamma,
-        At::Angles { alpha, beta },
-    );
+    let (design, at) = (sys.design(alpha, beta), At::Angles { alpha, beta });
+    let value = design.sin_over_gamma;
     require_finite("A8", "sin(β − α)/γ", &[value], at)?;
     let s = math::sin(beta - alpha);
     if math::abs(s) > QUOTIENT_MIN_SIN {
-        let quotient = s / sys.design(alpha, beta).gamma;
+        let quotient = s / design.gamma;
         let error = math::abs(value - quotient) / math::abs(quotient);
         if !within(error, QUOTIENT_TOL) {
             let message = format!(
@@ -342,12 +340,10 @@ fn a8_matches_quotient<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result
 /// Returns its magnitude.
 fn a8_limit<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Violation> {
     const A8: &str = "A8";
-    let (value, at) = (
-        sys.design(alpha, beta).sin_over_gamma,
-        At::Angles { alpha, beta },
-    );
+    let (design, at) = (sys.design(alpha, beta), At::Angles { alpha, beta });
+    let value = design.sin_over_gamma;
     require_nonvanishing(A8, "|sin(β − α)/γ| on the diagonal", math::abs(value), at)?;
-    let limit = math::cos(beta - alpha) / sys.design(alpha, beta).gamma_dbeta;
+    let limit = math::cos(beta - alpha) / design.gamma_dbeta;
     if !within(math::abs(value - limit), LIMIT_TOL * math::abs(limit)) {
         let message = format!(
             "`sin_over_gamma` = {} on the diagonal at {at}, but its limit \
@@ -377,8 +373,8 @@ fn a8_limit<S: PolarSystem>(sys: &S, alpha: f64, beta: f64) -> Result<f64, Viola
     Ok(math::abs(value))
 }
 
-/// `sys.gamma_dalpha`, `sys.gamma_dbeta` equal fourth-order central differences of
-/// `sys.gamma` (step 4e-5 · |Ω|) to 1e-6, relative with a floor of 1, on an `n` × `n` grid.
+/// `design(α, β).gamma_dalpha`, `.gamma_dbeta` equal fourth-order central differences of
+/// `design(α, β).gamma` (step 4e-5 · |Ω|) to 1e-6, relative with a floor of 1, on an `n` × `n` grid.
 /// Reports the largest relative errors.
 pub fn gamma_partials_match_finite_differences<S: PolarSystem>(
     sys: &S,

@@ -13,8 +13,8 @@ use crate::number::Dual;
 const DUAL_TOL: f64 = 1e-9;
 
 /// h1 = (g22 ∂g23/∂x1 − g23 ∂g22/∂x1)/ρβ² (14) and h2 = (g22 b2 − g23 b1)/ρβ² with
-/// b = (∂g*2/∂x*) g*2 (15), the derivatives of g2 by dual numbers, against `sys.h1`,
-/// `sys.h2` at `n` states of `region`.
+/// b = (∂g*2/∂x*) g*2 (15), the derivatives of g2 by dual numbers, against `derived(ξ).h1`,
+/// `.h2` at `n` states of `region`.
 pub fn h1_h2_match_dual_numbers<S: Enclosed>(
     sys: &S,
     region: &Region,

@@ -275,7 +275,7 @@ fn a5_side(
     Ok(margin.value)
 }
 
-/// `sys.h1`, `sys.h2` equal eqs. (14), (15) evaluated with central differences of `sys.g2`
+/// `derived(ξ).h1`, `.h2` equal eqs. (14), (15) evaluated with central differences of `sys.g2`
 /// to 1e-6, relative with a floor of 1, at `n` states of `region`. Reports the largest
 /// relative errors.
 pub fn h1_h2_match_finite_differences<S: PolarSystem>(

@@ -98,7 +98,7 @@ fn peaks(negated: &impl Fn(&[f64; 2]) -> f64, alphas: &[f64], betas: &[f64]) -> 
     found
 }
 
-/// A9: ∂γ/∂α and ∂γ/∂β (`sys.gamma_dalpha`, `sys.gamma_dbeta`) bounded on the checked
+/// A9: ∂γ/∂α and ∂γ/∂β (`design(α, β).gamma_dalpha`, `.gamma_dbeta`) bounded on the checked
 /// set, from an `n` × `n` grid and the diagonal, refined from the largest. Reports the
 /// maxima.
 pub fn a9_gamma_partials_bounded<S: PolarSystem>(sys: &S, n: usize) -> Result<Report, Violation> {

@@ -86,7 +86,7 @@ use core::fmt;
 pub use closed_loop::{ClosedLoop, Coordinates, Law};
 pub use dopri5::DormandPrince;
 pub use hold::Hold;
-pub use noise::MeasurementNoise;
+pub use noise::{MeasurementNoise, NoiseSource};
 pub use rk4::Rk4;
 pub use statistics::{Crossing, Statistics};
 pub use trajectory::{Sample, Trajectory};

@@ -11,15 +11,18 @@ pub struct MeasurementNoise {
     pub seed: u64,
 }
 
-/// The generator: SplitMix64 for uniform bits, Box–Muller for normal deviates.
+/// The generator: SplitMix64 for uniform bits, Box–Muller for normal deviates. Every
+/// seeded draw of the toolkit comes from it, so that a seed means one sequence
+/// everywhere (`polar simulate --noise`, `polar park --robustness`, Python).
 #[derive(Clone, Debug)]
-pub(crate) struct NoiseSource {
+pub struct NoiseSource {
     sigma: f64,
     state: u64,
 }
 
 impl NoiseSource {
-    pub(crate) fn new(noise: MeasurementNoise) -> Self {
+    /// The generator of `noise`'s deviates.
+    pub fn new(noise: MeasurementNoise) -> Self {
         NoiseSource {
             sigma: noise.sigma,
             state: noise.seed,
@@ -27,7 +30,7 @@ impl NoiseSource {
     }
 
     /// The next measurement error.
-    pub(crate) fn draw(&mut self) -> [f64; 3] {
+    pub fn draw(&mut self) -> [f64; 3] {
         [(); 3].map(|()| self.sigma * self.normal())
     }
 
@@ -40,7 +43,7 @@ impl NoiseSource {
     }
 
     /// A uniform deviate in [0, 1) with 53 random bits.
-    fn uniform(&mut self) -> f64 {
+    pub fn uniform(&mut self) -> f64 {
         self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.state;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);

@@ -5,19 +5,22 @@ use std::path::Path;
 
 use controller_core::simulate::Hold;
 use polar::park::steering::{
-    comparison_table, tune, Actuation, Law, LawGains, Manoeuvre, ManoeuvreRuns, Objective, Run,
-    SteeringError, Tuned, VelocityLimits, MANOEUVRES,
+    comparison_table, tune, Actuation, Law, LawGains, Manoeuvre, ManoeuvreRuns, Objective,
+    Perturbation, Robustness, Run, SteeringError, Tuned, VelocityLimits, MANOEUVRES, SUCCESS,
 };
 use polar::plot::{self, PathPanel};
 use rayon::prelude::*;
 
-/// How `--tune` tunes: the weight of the effort and the iterations per law.
+/// How `--tune` tunes: the weight of the effort and the iterations per law; with
+/// `robustness`, the seeded runs of each perturbation at the tuned gains.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Tuning {
     /// w in J = Σ t₁₀⁻³ + w ∫(v² + ω²) dt.
     pub(crate) weight: f64,
     /// Nelder–Mead iterations per law.
     pub(crate) iterations: u64,
+    /// Seeded runs per law, manoeuvre and perturbation for `--robustness`.
+    pub(crate) robustness: Option<usize>,
 }
 
 /// The table of every law on every manoeuvre, unlimited, then within `limits` (both
@@ -32,9 +35,6 @@ pub(crate) fn run(
     tuning: Option<Tuning>,
     json: Option<&Path>,
 ) -> Result<(), String> {
-    if !(horizon.is_finite() && horizon > 0.0) {
-        return Err(format!("the horizon must be positive, got {horizon}"));
-    }
     let untuned = Law::ALL.map(Law::untuned_gains);
     let all_runs = |gains: &[LawGains; 7], actuation: Actuation| -> Vec<ManoeuvreRuns> {
         MANOEUVRES
@@ -51,8 +51,15 @@ pub(crate) fn run(
     let within = Actuation {
         limits: Some(limits),
         hold,
+        ..Actuation::default()
     };
-    let runs = all_runs(&untuned, Actuation { limits: None, hold });
+    let runs = all_runs(
+        &untuned,
+        Actuation {
+            hold,
+            ..Actuation::default()
+        },
+    );
     let limited = all_runs(&untuned, within);
     let held = hold.map_or_else(String::new, |h| {
         format!(", (v, ω) held every {} s", h.period())
@@ -71,12 +78,18 @@ pub(crate) fn run(
     };
     add_rows(&runs, &untuned, None, false);
     add_rows(&limited, &untuned, Some(limits), false);
-    if let Some(Tuning { weight, iterations }) = tuning {
+    if let Some(Tuning {
+        weight,
+        iterations,
+        robustness,
+    }) = tuning
+    {
         let objective = Objective {
             manoeuvres: MANOEUVRES.to_vec(),
             weight,
             horizon,
             limits,
+            hold,
         };
         let tuned: Vec<Tuned> = Law::ALL
             .par_iter()
@@ -93,6 +106,27 @@ pub(crate) fn run(
         println!("\nAt the tuned gains, within {limits}{held}:\n");
         print!("{}", comparison_table(&tuned_runs));
         add_rows(&tuned_runs, &gains, Some(limits), true);
+        if let Some(runs) = robustness {
+            let study = robustness_study(&gains, runs, horizon, limits);
+            println!(
+                "\nRobustness at the tuned gains, within {limits}: {runs} seeded runs per \
+                 manoeuvre and perturbation (one for a gain error), a success within \
+                 {SUCCESS} of the goal by {horizon} s; times and paths of the successful \
+                 runs, over the four manoeuvres:\n"
+            );
+            print!("{}", robustness_table(&study));
+            for (law, manoeuvre, perturbation, outcome) in &study {
+                let gains = &gains[Law::ALL.iter().position(|l| l == law).expect("a law")];
+                rows.push(robustness_row(
+                    manoeuvre,
+                    *law,
+                    gains,
+                    limits,
+                    *perturbation,
+                    outcome,
+                ));
+            }
+        }
     }
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let panels: Vec<PathPanel> = runs.iter().map(|(m, laws)| panel(m, laws)).collect();
@@ -107,6 +141,119 @@ pub(crate) fn run(
         println!("{} written", path.display());
     }
     Ok(())
+}
+
+/// One law, manoeuvre and perturbation of the study, and its runs.
+type Study = Vec<(Law, Manoeuvre, Perturbation, Robustness)>;
+
+/// Every law at its `gains` on every manoeuvre under every perturbation, `runs` seeds
+/// each, in parallel.
+fn robustness_study(
+    gains: &[LawGains; 7],
+    runs: usize,
+    horizon: f64,
+    limits: VelocityLimits,
+) -> Study {
+    let cases: Vec<(usize, Manoeuvre, Perturbation)> = (0..Law::ALL.len())
+        .flat_map(|i| {
+            MANOEUVRES
+                .iter()
+                .flat_map(move |m| Perturbation::ALL.map(|p| (i, *m, p)))
+        })
+        .collect();
+    cases
+        .into_par_iter()
+        .map(|(i, manoeuvre, perturbation)| {
+            let law = Law::ALL[i];
+            let outcome = Robustness::of(
+                law,
+                &gains[i],
+                &manoeuvre,
+                perturbation,
+                runs,
+                horizon,
+                limits,
+            );
+            (law, manoeuvre, perturbation, outcome)
+        })
+        .collect()
+}
+
+/// Per law and perturbation, over the four manoeuvres: runs, success rate, median and
+/// 95th-percentile time, median path.
+fn robustness_table(study: &Study) -> String {
+    let mut table = String::from(
+        "| law | perturbation | runs | success | median t [s] | 95th pct t [s] | median path [m] |\n\
+         |---|---|---|---|---|---|---|\n",
+    );
+    for law in Law::ALL {
+        for perturbation in Perturbation::ALL {
+            let cases = study
+                .iter()
+                .filter(|(l, _, p, _)| *l == law && *p == perturbation);
+            let pooled = cases.fold(
+                Robustness {
+                    runs: 0,
+                    times: Vec::new(),
+                    paths: Vec::new(),
+                },
+                |mut all, (.., outcome)| {
+                    all.runs += outcome.runs;
+                    all.times.extend(&outcome.times);
+                    all.paths.extend(&outcome.paths);
+                    all
+                },
+            );
+            let (median, p95) = pooled
+                .time_percentiles()
+                .map_or(("–".to_owned(), "–".to_owned()), |(m, p)| {
+                    (format!("{m:.2}"), format!("{p:.2}"))
+                });
+            let path = pooled
+                .median_path()
+                .map_or("–".to_owned(), |p| format!("{p:.2}"));
+            table += &format!(
+                "| {} | {} | {} | {:.0} % | {median} | {p95} | {path} |\n",
+                law.name(),
+                perturbation.key(),
+                pooled.runs,
+                100.0 * pooled.success_rate()
+            );
+        }
+    }
+    table
+}
+
+/// One row of `--json` for the robustness study.
+fn robustness_row(
+    manoeuvre: &Manoeuvre,
+    law: Law,
+    gains: &LawGains,
+    limits: VelocityLimits,
+    perturbation: Perturbation,
+    outcome: &Robustness,
+) -> serde_json::Value {
+    let Manoeuvre { from, to } = manoeuvre;
+    let gains: serde_json::Map<String, serde_json::Value> = gains
+        .named()
+        .into_iter()
+        .map(|(name, value)| (name.to_owned(), value.into()))
+        .collect();
+    let percentiles = outcome.time_percentiles();
+    serde_json::json!({
+        "law": law.key(),
+        "from": [from.x, from.y, from.theta],
+        "to": [to.x, to.y, to.theta],
+        "gains": gains,
+        "tuned": true,
+        "limits": [limits.v(), limits.omega()],
+        "perturbation": perturbation.key(),
+        "runs": outcome.runs,
+        "success_rate": outcome.success_rate(),
+        "median_time_to_1e-2": percentiles.map(|p| p.0),
+        "p95_time_to_1e-2": percentiles.map(|p| p.1),
+        "path": outcome.median_path(),
+    })
 }
 
 /// Each law's J untuned and tuned, and its tuned gains.

@@ -45,15 +45,23 @@ pub(crate) struct Args {
         long,
         value_name = "W",
         default_value_t = 0.1,
-        requires = "tune",
         allow_hyphen_values = true
     )]
     weight: f64,
     /// The most Nelder–Mead iterations per law for --tune.
-    #[arg(long, value_name = "N", default_value_t = 80, requires = "tune")]
+    #[arg(long, value_name = "N", default_value_t = 80)]
     iterations: u64,
+    /// With --compare, tune (as --tune), then run every law at its tuned gains on the
+    /// four manoeuvres under pose noise (σ 1 cm, 0.01 rad), a hold and a one-sample delay
+    /// of up to 0.2 s, and v, ω scaled by 0.9 and 1.1: success rate, median and
+    /// 95th-percentile time, path.
+    #[arg(long, requires = "compare")]
+    robustness: bool,
+    /// Seeded runs per law, manoeuvre and perturbation for --robustness.
+    #[arg(long, value_name = "N", default_value_t = 100)]
+    runs: usize,
     /// How long to drive, s (30 s for one manoeuvre, 60 s with --compare: Park–Kuipers
-    /// at Nav2's speeds needs up to 40 s).
+    /// at Nav2's speeds needs up to 39 s).
     #[arg(long)]
     horizon: Option<f64>,
     /// The largest |v|, m/s (with --limit-omega): both inputs scaled by one factor, which
@@ -71,6 +79,14 @@ pub(crate) struct Args {
     #[arg(long, default_value = "parking")]
     out: PathBuf,
 }
+
+/// The most Nelder–Mead iterations per law: 7 laws × 1000 × 4 manoeuvres of 60 s is
+/// about ten minutes of work.
+const MAX_ITERATIONS: u64 = 1000;
+
+/// The most seeded runs per law, manoeuvre and perturbation: 7 × 4 × 3 × 10⁴ runs of
+/// 60 s is about an hour of work.
+const MAX_RUNS: usize = 10_000;
 
 /// The tolerance on the pose error that counts as parked.
 const PARKED: f64 = 1e-3;
@@ -105,9 +121,22 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 Readable(args.weight)
             )));
         }
-        let tuning = args.tune.then_some(compare::Tuning {
+        if !(1..=MAX_ITERATIONS).contains(&args.iterations) {
+            return Err(Failure::Usage(format!(
+                "--iterations must be from 1 to {MAX_ITERATIONS}, got {}",
+                args.iterations
+            )));
+        }
+        if !(1..=MAX_RUNS).contains(&args.runs) {
+            return Err(Failure::Usage(format!(
+                "--runs must be from 1 to {MAX_RUNS}, got {}",
+                args.runs
+            )));
+        }
+        let tuning = (args.tune || args.robustness).then_some(compare::Tuning {
             weight: args.weight,
             iterations: args.iterations,
+            robustness: args.robustness.then_some(args.runs),
         });
         return Ok(compare::run(
             &args.out,
@@ -140,7 +169,11 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 from: pose(from),
                 to: pose(to),
             };
-            let actuation = Actuation { limits, hold };
+            let actuation = Actuation {
+                limits,
+                hold,
+                ..Actuation::default()
+            };
             let run = manoeuvre
                 .drive_through(Law::ChainedForm, horizon, &actuation)
                 .map_err(|e| Failure::Usage(format!("--from {} --to {}: {e}", from, to)))?;

@@ -396,6 +396,7 @@ mod tests {
         let limited = Actuation {
             limits: Some(limits),
             hold: None,
+            ..Actuation::default()
         };
         for law in Law::ALL {
             let manoeuvre = MANOEUVRES[0];
@@ -424,6 +425,7 @@ mod tests {
         let actuation = Actuation {
             limits: None,
             hold: Some(hold),
+            ..Actuation::default()
         };
         let run = MANOEUVRES[1]
             .drive_through(Law::ChainedForm, 20.0, &actuation)

@@ -2,6 +2,7 @@
 //! recorded, and the measures the comparison reports.
 
 use controller_core::angle::wrap;
+use controller_core::simulate::NoiseSource;
 
 use super::{command, Actuation, SteeringError, SteeringLaw};
 use crate::park::unicycle::{Pose, Velocity};
@@ -69,7 +70,10 @@ pub fn drive(
         steps: Vec::new(),
         stopped: None,
     };
+    let disturbance = actuation.disturbance;
     let (h, per_sample) = match actuation.hold {
+        // noise and delays act at sampling instants: without a hold, every step is one
+        None if disturbance.needs_sampling() => (STEP, Some(1)),
         None => (STEP, None),
         Some(hold) => {
             let substeps = (hold.period() / STEP).ceil().max(1.0);
@@ -77,14 +81,33 @@ pub fn drive(
         }
     };
     let steps = (horizon / h).round() as usize;
+    let mut noise = disturbance.noise.map(NoiseSource::new);
     let mut offset = start;
     let mut held = None;
+    // the command of the last sampling instant, for a one-sample delay
+    let mut pending = Velocity { v: 0.0, omega: 0.0 };
     for i in 0..=steps {
         let t = i as f64 * h;
         let sampling = per_sample.map_or(true, |n| i % n == 0);
         let velocity = match held.filter(|_| !sampling) {
             Some(velocity) => Ok(velocity),
-            None => command(law, &offset, actuation),
+            None => {
+                let measured = match noise.as_mut() {
+                    Some(source) => {
+                        let [dx, dy, dtheta] = source.draw();
+                        Pose {
+                            x: offset.x + dx,
+                            y: offset.y + dy,
+                            theta: offset.theta + dtheta,
+                        }
+                    }
+                    None => offset,
+                };
+                command(law, &measured, actuation).map(|computed| match disturbance.delay {
+                    true => std::mem::replace(&mut pending, computed),
+                    false => computed,
+                })
+            }
         };
         let velocity = match velocity {
             Ok(velocity) => velocity,

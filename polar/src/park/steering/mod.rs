@@ -32,13 +32,14 @@ mod compare;
 mod drive;
 mod park_kuipers;
 mod polar;
+mod robustness;
 mod textbook;
 mod tune;
 mod vfo;
 
 use std::fmt;
 
-use controller_core::simulate::Hold;
+use controller_core::simulate::{Hold, MeasurementNoise};
 use controller_core::{ConfigError, Control, ControlError, Limits};
 
 use crate::park::unicycle::{Pose, PoseError, Velocity};
@@ -50,6 +51,7 @@ pub use compare::{
 pub use drive::{drive, Run, Step, STEP};
 pub use park_kuipers::{egocentric, ParkKuipers, ParkKuipersGains};
 pub use polar::{ChainedRoute, Direct};
+pub use robustness::{percentile, Perturbation, Robustness, NOISE_PERIOD, SUCCESS};
 pub use textbook::{Textbook, TextbookGains};
 pub use tune::{tune, LawGains, Objective, Tuned, STOPPED};
 pub use vfo::{Vfo, VfoGains};
@@ -76,6 +78,38 @@ pub struct Actuation {
     pub limits: Option<VelocityLimits>,
     /// (v, ω) computed at t_k = kT and held on [t_k, t_k + T).
     pub hold: Option<Hold>,
+    /// What a real robot adds: a noisy pose, a delay, actuators that miss.
+    pub disturbance: Disturbance,
+}
+
+/// The imperfections of a real robot's loop. The default has none.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Disturbance {
+    /// The pose the law sees, with white Gaussian noise of this σ on x, y (m) and θ
+    /// (rad), drawn anew at every sampling instant from the toolkit's seeded generator.
+    pub noise: Option<MeasurementNoise>,
+    /// The command computed at one sampling instant applied at the next (a one-sample
+    /// delay; zero until the first command arrives).
+    pub delay: bool,
+    /// v and ω as the actuators deliver them: the command's, times these factors.
+    pub gain: (f64, f64),
+}
+
+impl Default for Disturbance {
+    fn default() -> Self {
+        Disturbance {
+            noise: None,
+            delay: false,
+            gain: (1.0, 1.0),
+        }
+    }
+}
+
+impl Disturbance {
+    /// Whether the loop must be sampled (noise and delays act at sampling instants).
+    pub fn needs_sampling(&self) -> bool {
+        self.noise.is_some() || self.delay
+    }
 }
 
 /// The largest magnitudes of the robot's inputs, |v| ≤ `v` and |ω| ≤ `omega`.
@@ -127,8 +161,8 @@ impl VelocityLimits {
 }
 
 /// The robot's inputs under `law` at `offset`: the law's (v, ω) within the `actuation`'s
-/// limits, as sent to the robot. Every run of every law goes through here, so a limit
-/// applies to each law's (v, ω) alike.
+/// limits, as the actuators deliver them (times the disturbance's gains). Every run of
+/// every law goes through here, so a limit applies to each law's (v, ω) alike.
 ///
 /// # Errors
 ///
@@ -139,9 +173,14 @@ pub fn command(
     actuation: &Actuation,
 ) -> Result<Velocity, SteeringError> {
     let velocity = law.velocity(offset)?;
-    Ok(match actuation.limits {
+    let limited = match actuation.limits {
         Some(limits) => limits.apply(velocity),
         None => velocity,
+    };
+    let (gain_v, gain_omega) = actuation.disturbance.gain;
+    Ok(Velocity {
+        v: gain_v * limited.v,
+        omega: gain_omega * limited.omega,
     })
 }
 

@@ -21,6 +21,7 @@
 
 use argmin::core::{CostFunction, Error, Executor, State};
 use argmin::solver::neldermead::NelderMead;
+use controller_core::simulate::Hold;
 use controller_core::Gains;
 
 use super::{
@@ -80,7 +81,7 @@ impl LawGains {
     /// Whether the gains meet their law's published stability conditions.
     pub fn stable(&self) -> bool {
         match self {
-            LawGains::Polar(g) => g.validate().is_ok() && g.m % 2 == 1,
+            LawGains::Polar(g) => g.validate().is_ok(),
             LawGains::Aicardi(g) => g.gamma > 0.0 && g.h > 0.0 && g.k > 0.0,
             LawGains::Textbook(g) => g.stable(),
             LawGains::Vfo(g) => g.stable(),
@@ -136,7 +137,8 @@ impl LawGains {
     }
 
     /// Parameters p that [`from_params`](Self::from_params) maps to these gains, or to
-    /// the nearest gains it reaches (the textbook's kα raised to its bound).
+    /// the nearest gains it reaches (the textbook's kα raised to at least 1.001 times its
+    /// bound, Park–Kuipers' β to at least 1e-3).
     pub fn to_params(&self) -> Vec<f64> {
         match *self {
             LawGains::Polar(g) => vec![g.k1.ln(), g.k2.ln(), g.c.ln()],
@@ -178,6 +180,8 @@ pub struct Objective {
     pub horizon: f64,
     /// The limits on |v| and |ω| every law runs under.
     pub limits: VelocityLimits,
+    /// A zero-order hold every law runs through, if any.
+    pub hold: Option<Hold>,
 }
 
 impl Objective {
@@ -193,6 +197,7 @@ impl Objective {
             weight,
             horizon: 60.0,
             limits: VelocityLimits::new(1.0, 1.0).expect("positive limits"),
+            hold: None,
         }
     }
 
@@ -201,7 +206,8 @@ impl Objective {
     pub fn cost(&self, law: Law, gains: &LawGains) -> f64 {
         let actuation = Actuation {
             limits: Some(self.limits),
-            hold: None,
+            hold: self.hold,
+            ..Actuation::default()
         };
         let mut total = 0.0;
         for manoeuvre in self.defined_for(law) {
@@ -274,7 +280,6 @@ pub fn tune(law: Law, objective: &Objective, iterations: u64) -> Result<Tuned, S
     let untuned = law.untuned_gains();
     // the search starts from the untuned gains as the parametrisation reaches them
     let start = untuned.to_params();
-    let start_gains = untuned.from_params(&start, &objective.limits);
     let mut simplex = vec![start.clone()];
     for i in 0..start.len() {
         let mut vertex = start.clone();
@@ -299,10 +304,7 @@ pub fn tune(law: Law, objective: &Objective, iterations: u64) -> Result<Tuned, S
     Ok(Tuned {
         law,
         untuned: (untuned, objective.cost(law, &untuned)),
-        tuned: (
-            tuned,
-            state.get_best_cost().min(objective.cost(law, &start_gains)),
-        ),
+        tuned: (tuned, state.get_best_cost()),
         iterations: state.get_iter(),
     })
 }
@@ -359,6 +361,7 @@ mod tests {
                 &Actuation {
                     limits: Some(limits()),
                     hold: None,
+                    ..Actuation::default()
                 },
             )
             .unwrap();

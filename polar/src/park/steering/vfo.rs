@@ -66,7 +66,7 @@ struct Orientation {
 }
 
 impl Vfo {
-    /// θ, θa and ea at `offset`, with h* there.
+    /// θ and ea at `offset`, with e* and h* there.
     fn orientation(&self, offset: &Pose) -> (Orientation, [f64; 2], [f64; 2]) {
         let VfoGains { k_p, eta, .. } = self.gains;
         let e = [-offset.x, -offset.y];
@@ -113,6 +113,8 @@ impl SteeringLaw for Vfo {
         let e_rate = heading.map(|c| -v * c);
         let norm_rate = (e[0] * e_rate[0] + e[1] * e_rate[1]) / norm;
         let h_rate = [0, 1].map(|i| k_p * e_rate[i] - eta * norm_rate * goal[i]);
+        // θ̇a is scale-free: both h* and ḣ* over ‖e*‖, so that ‖h*‖² cannot underflow
+        let (h, h_rate) = (h.map(|c| c / norm), h_rate.map(|c| c / norm));
         let theta_a_rate = (h_rate[1] * h[0] - h[1] * h_rate[0]) / (h[0] * h[0] + h[1] * h[1]);
         Ok(Velocity {
             v,

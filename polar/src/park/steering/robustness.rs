@@ -1,0 +1,276 @@
+//! The question after speed: does a law still park when the loop is a real robot's? Each
+//! law runs, within the comparison's limits, under one perturbation at a time, seeded:
+//!
+//! - `noise`: the pose measured with white Gaussian noise, σ = 1 cm on x and y and
+//!   0.01 rad on θ, at 20 Hz (the toolkit's seeded generator, as `polar simulate
+//!   --noise`);
+//! - `hold`: a zero-order hold of a period drawn uniformly in [0.01, 0.2] s;
+//! - `delay`: a one-sample delay at a period drawn the same way;
+//! - `gain-0.9`, `gain-1.1`: v and ω delivered at 0.9 (1.1) times the command.
+//!
+//! A run succeeds when it ends within 0.01 of the goal (the largest of |x − xd|,
+//! |y − yd|, |θ ⊖ θd|) by the horizon; its time is the first from which it stays there.
+
+use controller_core::simulate::{Hold, MeasurementNoise, NoiseSource};
+
+use super::{Actuation, Disturbance, Law, LawGains, Manoeuvre, VelocityLimits};
+
+/// The tolerance of a successful run.
+pub const SUCCESS: f64 = 0.01;
+
+/// The sampling period of the noisy measurement, s.
+pub const NOISE_PERIOD: f64 = 0.05;
+
+/// One perturbation of the loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Perturbation {
+    /// Pose noise, σ 1 cm and 0.01 rad, at 20 Hz.
+    Noise,
+    /// A zero-order hold of a period up to 0.2 s.
+    Hold,
+    /// A one-sample delay at a period up to 0.2 s.
+    Delay,
+    /// v and ω both scaled by this factor at the actuators.
+    Gain(f64),
+}
+
+impl Perturbation {
+    /// Every perturbation of the study, in its table's order.
+    pub const ALL: [Perturbation; 5] = [
+        Perturbation::Noise,
+        Perturbation::Hold,
+        Perturbation::Delay,
+        Perturbation::Gain(0.9),
+        Perturbation::Gain(1.1),
+    ];
+
+    /// The key in tables and JSON.
+    pub fn key(&self) -> String {
+        match self {
+            Perturbation::Noise => "noise".to_owned(),
+            Perturbation::Hold => "hold".to_owned(),
+            Perturbation::Delay => "delay".to_owned(),
+            Perturbation::Gain(factor) => format!("gain-{factor}"),
+        }
+    }
+
+    /// Whether the seed changes the run (a gain error is the same every time).
+    pub fn is_random(&self) -> bool {
+        !matches!(self, Perturbation::Gain(_))
+    }
+
+    /// The loop of the run seeded `seed`, within `limits`.
+    pub fn actuation(&self, seed: u64, limits: VelocityLimits) -> Actuation {
+        // the period of a hold or a delay, uniform in [0.01, 0.2] s, from its own stream
+        let period = || {
+            let mut source = NoiseSource::new(MeasurementNoise {
+                sigma: 0.0,
+                seed: seed ^ 0x5eed_0f7e_410d,
+            });
+            Hold::new(0.01 + 0.19 * source.uniform()).expect("a positive period")
+        };
+        let base = Actuation {
+            limits: Some(limits),
+            ..Actuation::default()
+        };
+        match *self {
+            Perturbation::Noise => Actuation {
+                hold: Some(Hold::new(NOISE_PERIOD).expect("a positive period")),
+                disturbance: Disturbance {
+                    noise: Some(MeasurementNoise { sigma: 0.01, seed }),
+                    ..Disturbance::default()
+                },
+                ..base
+            },
+            Perturbation::Hold => Actuation {
+                hold: Some(period()),
+                ..base
+            },
+            Perturbation::Delay => Actuation {
+                hold: Some(period()),
+                disturbance: Disturbance {
+                    delay: true,
+                    ..Disturbance::default()
+                },
+                ..base
+            },
+            Perturbation::Gain(factor) => Actuation {
+                disturbance: Disturbance {
+                    gain: (factor, factor),
+                    ..Disturbance::default()
+                },
+                ..base
+            },
+        }
+    }
+}
+
+/// A law's runs on one manoeuvre under one perturbation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Robustness {
+    /// How many runs (seeds 0, 1, …; one for a gain error, which no seed changes).
+    pub runs: usize,
+    /// The runs' times to stay within [`SUCCESS`], each, or `None` for a failed run.
+    pub times: Vec<Option<f64>>,
+    /// The runs' path lengths, each.
+    pub paths: Vec<f64>,
+}
+
+impl Robustness {
+    /// `law` at `gains` on `manoeuvre` under `perturbation`, `runs` seeds (one for a gain
+    /// error), `horizon` seconds each, within `limits`. A law not defined for the
+    /// manoeuvre fails every run.
+    pub fn of(
+        law: Law,
+        gains: &LawGains,
+        manoeuvre: &Manoeuvre,
+        perturbation: Perturbation,
+        runs: usize,
+        horizon: f64,
+        limits: VelocityLimits,
+    ) -> Self {
+        let runs = if perturbation.is_random() { runs } else { 1 };
+        let (mut times, mut paths) = (Vec::with_capacity(runs), Vec::with_capacity(runs));
+        for seed in 0..runs as u64 {
+            let actuation = perturbation.actuation(seed, limits);
+            match manoeuvre.drive_with(law, gains, horizon, &actuation) {
+                Ok(run) => {
+                    let ends_there = run.stopped.is_none() && run.final_error() <= SUCCESS;
+                    times.push(run.settling_time(SUCCESS).filter(|_| ends_there));
+                    paths.push(run.path_length());
+                }
+                Err(_) => {
+                    times.push(None);
+                    paths.push(f64::NAN);
+                }
+            }
+        }
+        Robustness { runs, times, paths }
+    }
+
+    /// The share of runs that succeeded.
+    pub fn success_rate(&self) -> f64 {
+        self.times.iter().flatten().count() as f64 / self.runs as f64
+    }
+
+    /// The median and the 95th percentile of the successful runs' times.
+    pub fn time_percentiles(&self) -> Option<(f64, f64)> {
+        let times: Vec<f64> = self.times.iter().flatten().copied().collect();
+        Some((percentile(&times, 0.5)?, percentile(&times, 0.95)?))
+    }
+
+    /// The median path length of the successful runs.
+    pub fn median_path(&self) -> Option<f64> {
+        let paths: Vec<f64> = (self.times.iter().zip(&self.paths))
+            .filter(|(t, _)| t.is_some())
+            .map(|(_, p)| *p)
+            .collect();
+        percentile(&paths, 0.5)
+    }
+}
+
+/// The `q` quantile of `values` by the nearest rank (the smallest value with at least a
+/// share `q` of the values at or below it); `None` for no values.
+pub fn percentile(values: &[f64], q: f64) -> Option<f64> {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let rank = (q * sorted.len() as f64).ceil().max(1.0) as usize;
+    sorted.get(rank - 1).copied()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::park::steering::MANOEUVRES;
+
+    fn limits() -> VelocityLimits {
+        VelocityLimits::new(1.0, 1.0).unwrap()
+    }
+
+    #[test]
+    fn nearest_rank_percentiles() {
+        let values = [5.0, 1.0, 4.0, 2.0, 3.0];
+        assert_eq!(percentile(&values, 0.5), Some(3.0));
+        assert_eq!(percentile(&values, 0.95), Some(5.0));
+        assert_eq!(percentile(&values, 0.2), Some(1.0));
+        assert_eq!(percentile(&[], 0.5), None);
+    }
+
+    #[test]
+    fn seeds_draw_periods_within_their_range_and_repeat() {
+        for seed in 0..50 {
+            let hold = Perturbation::Hold.actuation(seed, limits()).hold.unwrap();
+            assert!((0.01..=0.2).contains(&hold.period()), "{}", hold.period());
+            let again = Perturbation::Hold.actuation(seed, limits()).hold.unwrap();
+            assert_eq!(hold.period(), again.period());
+        }
+        let periods: Vec<f64> = (0..2)
+            .map(|seed| {
+                Perturbation::Delay
+                    .actuation(seed, limits())
+                    .hold
+                    .unwrap()
+                    .period()
+            })
+            .collect();
+        assert_ne!(periods[0], periods[1]);
+    }
+
+    #[test]
+    fn a_delay_applies_the_previous_samples_command() {
+        let manoeuvre = MANOEUVRES[1];
+        let actuation = Perturbation::Delay.actuation(3, limits());
+        let period = actuation.hold.unwrap().period();
+        let law = Law::Aicardi;
+        let delayed = manoeuvre
+            .drive_with(law, &law.untuned_gains(), 2.0, &actuation)
+            .unwrap();
+        let prompt = Actuation {
+            disturbance: Disturbance::default(),
+            ..actuation
+        };
+        let held = manoeuvre
+            .drive_with(law, &law.untuned_gains(), period, &prompt)
+            .unwrap();
+        // nothing arrives in the first period, then the command computed at t = 0
+        let per = (period / delayed.steps[1].t).round() as usize;
+        assert_eq!(delayed.steps[0].velocity.v, 0.0);
+        assert_eq!(delayed.steps[per].velocity, held.steps[0].velocity);
+    }
+
+    #[test]
+    fn a_gain_error_scales_what_reaches_the_robot() {
+        let manoeuvre = MANOEUVRES[0];
+        let law = Law::Textbook;
+        let slow = Perturbation::Gain(0.9).actuation(0, limits());
+        let exact = Actuation {
+            disturbance: Disturbance::default(),
+            ..slow
+        };
+        let start = manoeuvre.start();
+        let steering = manoeuvre.build_with(law, &law.untuned_gains()).unwrap();
+        let commanded = super::super::command(steering.as_ref(), &start, &exact).unwrap();
+        let delivered = super::super::command(steering.as_ref(), &start, &slow).unwrap();
+        approx::assert_relative_eq!(delivered.v, 0.9 * commanded.v);
+        approx::assert_relative_eq!(delivered.omega, 0.9 * commanded.omega);
+    }
+
+    #[test]
+    fn noise_makes_seeded_runs_differ_and_repeat() {
+        let manoeuvre = MANOEUVRES[1];
+        let law = Law::ChainedForm;
+        let run = |seed| {
+            manoeuvre
+                .drive_with(
+                    law,
+                    &law.untuned_gains(),
+                    3.0,
+                    &Perturbation::Noise.actuation(seed, limits()),
+                )
+                .unwrap()
+        };
+        let (a, b, again) = (run(1), run(2), run(1));
+        assert_ne!(a.steps[40].velocity, b.steps[40].velocity);
+        assert_eq!(a.steps[40].velocity, again.steps[40].velocity);
+    }
+}
