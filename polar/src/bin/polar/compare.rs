@@ -25,8 +25,9 @@ pub(crate) struct Tuning {
 
 /// The table of every law on every manoeuvre, unlimited, then within `limits` (both
 /// through `hold` if given), and compare.svg of the unlimited paths (the limited ones
-/// are the same paths, re-timed); with `tuning`, every law tuned within `limits` and its
-/// table at the tuned gains; with `json`, every row of every table there.
+/// are the same paths, re-timed); with `tuning`, every law tuned within `limits`, its
+/// table at the tuned gains and compare_tuned.svg of their paths; with `json`, every row
+/// of every table there.
 pub(crate) fn run(
     out: &Path,
     horizon: f64,
@@ -35,6 +36,7 @@ pub(crate) fn run(
     tuning: Option<Tuning>,
     json: Option<&Path>,
 ) -> Result<(), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let untuned = Law::ALL.map(Law::untuned_gains);
     let all_runs = |gains: &[LawGains; 7], actuation: Actuation| -> Vec<ManoeuvreRuns> {
         MANOEUVRES
@@ -106,6 +108,11 @@ pub(crate) fn run(
         println!("\nAt the tuned gains, within {limits}{held}:\n");
         print!("{}", comparison_table(&tuned_runs));
         add_rows(&tuned_runs, &gains, Some(limits), true);
+        let panels: Vec<PathPanel> = tuned_runs.iter().map(|(m, laws)| panel(m, laws)).collect();
+        let figure = out.join("compare_tuned.svg");
+        let title = format!("Parking: every law tuned within {limits}");
+        plot::steering_paths(&figure, &title, &panels).map_err(|e| e.to_string())?;
+        println!("\n{} written", figure.display());
         if let Some(runs) = robustness {
             let study = robustness_study(&gains, runs, horizon, limits);
             println!(
@@ -128,7 +135,6 @@ pub(crate) fn run(
             }
         }
     }
-    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let panels: Vec<PathPanel> = runs.iter().map(|(m, laws)| panel(m, laws)).collect();
     let figure = out.join("compare.svg");
     let title = format!("Parking: {} laws, four manoeuvres", Law::ALL.len());
