@@ -33,7 +33,8 @@ pub struct OppositeSide {
     pub at_target: f64,
 }
 
-/// Whether ξ(0) lies on the target's side of h1 g11 = 0 (0 is the side of neither). The
+/// Whether ξ(0) lies on the target's side of h1 g11 = 0 (a ξ(0) on the surface is left
+/// to the law, which is undefined there and says why). The
 /// rule comes from the declaration: for System B, h1 g11 = 2ξ1/(1 + ξ1⁴), and it is
 /// eq. 70, sgn ξ1(0) = sgn ξd1; for System A, h1 g11 = 1/(1 + ξ1²) never vanishes.
 ///
@@ -45,8 +46,10 @@ pub fn target_side<S: PolarSystem>(system: &S, xi0: &[f64; 3]) -> Result<(), Opp
     let (at_start, at_target) = (h1_g11(xi0), h1_g11(&system.target()));
     let same = (at_start > 0.0 && at_target > 0.0) || (at_start < 0.0 && at_target < 0.0);
     // a target on the surface (or a NaN there) is the rank condition's failure, not ξ(0)'s;
-    // a NaN at ξ(0) is the law's own error there, which `check` reports
-    if same || at_target == 0.0 || at_target.is_nan() || at_start.is_nan() {
+    // a ξ(0) on the surface itself (or a NaN there) is where the law is undefined, and its
+    // own error, which `check` reports, says more
+    let on_the_surface = at_start == 0.0 || at_start.is_nan();
+    if same || on_the_surface || at_target == 0.0 || at_target.is_nan() {
         Ok(())
     } else {
         Err(OppositeSide {
@@ -128,11 +131,14 @@ mod tests {
         // h1 g11 = 2ξ1/(1 + ξ1⁴), the closed form below eq. 70
         assert_relative_eq!(side.at_start, -1.0 / (1.0 + 0.0625), max_relative = 1e-14);
         assert_relative_eq!(side.at_target, 6.0 / 82.0, max_relative = 1e-14);
-        // ξ1 = 0 lies on the surface itself: the side of neither
-        assert_eq!(
-            target_side(&system, &[0.0, 4.0, 6.0]).unwrap_err().at_start,
-            0.0
-        );
+        // ξ1 = 0 lies on the surface itself: the law's own error says why, β = 0 ∉ Ω
+        assert_eq!(target_side(&system, &[0.0, 4.0, 6.0]), Ok(()));
+        let simulation = Simulation {
+            xi0: [0.0, 4.0, 6.0],
+            ..crate::experiments::catalogue()[0].simulation
+        };
+        let error = check(&system, &simulation).unwrap_err().to_string();
+        assert!(error.contains("lies outside Ω"), "{error}");
     }
 
     #[test]

@@ -118,5 +118,7 @@ fn a_small_sweep_sorts_its_infeasible_starts_by_reason() {
     assert_eq!(counts.infeasible, 16 - 2 * 3);
     let report = result.report();
     assert_eq!(report.infeasible_by_reason["alpha_outside_domain"], 6);
-    assert_eq!(report.infeasible_by_reason["sign_condition"], 4);
+    // at ξ1 = 0 itself, on h1 g11 = 0, the law's own reason: g*2 = (1, 0), β = 0 ∉ Ω
+    assert_eq!(report.infeasible_by_reason["beta_outside_omega"], 4);
+    assert!(!report.infeasible_by_reason.contains_key("sign_condition"));
 }
