@@ -153,5 +153,6 @@ def test_any_gain_builds_a_controller_or_is_refused_by_name(name, value):
     except (TypeError, ValueError) as error:
         assert str(error).startswith(name), f"{name}={value!r}: {error}"
     else:
-        # accepted as given, not silently changed
-        assert system.gains[name] == float(value)
+        # accepted as given, not silently changed (None is the paper's gain)
+        paper = {"k1": 3.0, "k2": 1.0, "m": 3, "c": 0.5}
+        assert system.gains[name] == (paper[name] if value is None else float(value))
