@@ -21,15 +21,17 @@
 //! assert!(experiment.simulation.horizon > 0.0);
 //! ```
 
-pub mod park;
 pub mod plot;
 pub mod reproduce;
 pub mod sampled;
 pub mod sweep;
 pub mod table;
 
-/// The steering laws `polar park --compare` drives, under the path they have had.
-pub use park::steering;
+/// The parking robot and its steering laws (the polar-park crate, which the Python front
+/// shares), under the paths they have had.
+pub use polar_park as park;
+/// The steering laws `polar park --compare` drives.
+pub use polar_park::steering;
 
 // the run-time layer the Python front shares, under the paths the program has used
 pub use controller_runtime::{

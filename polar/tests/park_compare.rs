@@ -284,3 +284,77 @@ fn robustness_adds_a_row_per_law_manoeuvre_and_perturbation() {
         ["delay", "gain-0.9", "gain-1.1", "hold", "noise"]
     );
 }
+
+/// `polar park --compare` with `args`, a horizon of 4 s, its figures in `dir`.
+fn short_compare(dir: &std::path::Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_polar"))
+        .args(["park", "--compare", "--horizon", "4", "--out"])
+        .arg(dir)
+        .args(args)
+        .output()
+        .expect("polar runs")
+}
+
+#[test]
+fn tuned_gains_are_read_back_from_an_earlier_json() {
+    let dir = std::env::temp_dir().join(format!("polar-tuned-gains-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (first, second) = (dir.join("first.json"), dir.join("second.json"));
+    let path = |p: &std::path::Path| p.to_str().unwrap().to_owned();
+    let tuned = short_compare(
+        &dir,
+        &["--tune", "--iterations", "2", "--json", &path(&first)],
+    );
+    assert!(
+        tuned.status.success(),
+        "{}",
+        String::from_utf8_lossy(&tuned.stderr)
+    );
+    let again = short_compare(
+        &dir,
+        &["--tuned-gains", &path(&first), "--json", &path(&second)],
+    );
+    assert!(
+        again.status.success(),
+        "{}",
+        String::from_utf8_lossy(&again.stderr)
+    );
+    assert!(String::from_utf8_lossy(&again.stdout).contains("(gains read from"));
+    let tuned_rows = |file: &std::path::Path| -> Vec<Value> {
+        let value: Value = serde_json::from_str(&std::fs::read_to_string(file).unwrap()).unwrap();
+        value["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|row| row["tuned"] == true)
+            .cloned()
+            .collect()
+    };
+    let (before, after) = (tuned_rows(&first), tuned_rows(&second));
+    assert_eq!(before.len(), LAWS.len() * 4);
+    // the same gains, so the same runs: every measure equal
+    assert_eq!(before, after);
+
+    // a file without one law's tuned rows, and one whose gains break a condition
+    let mut rows = tuned_rows(&first);
+    rows.retain(|row| row["law"] != "vfo");
+    let missing = dir.join("missing.json");
+    std::fs::write(&missing, serde_json::json!({ "rows": rows }).to_string()).unwrap();
+    let refused = short_compare(&dir, &["--tuned-gains", &path(&missing)]);
+    assert_eq!(refused.status.code(), Some(3));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("no tuned row of law vfo"));
+    let mut rows = tuned_rows(&first);
+    for row in rows.iter_mut().filter(|row| row["law"] == "textbook") {
+        row["gains"]["k_beta"] = serde_json::json!(1.0);
+    }
+    let unstable = dir.join("unstable.json");
+    std::fs::write(&unstable, serde_json::json!({ "rows": rows }).to_string()).unwrap();
+    let refused = short_compare(&dir, &["--tuned-gains", &path(&unstable)]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert_eq!(refused.status.code(), Some(3));
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        stderr.contains("the tuned gains of textbook: k_rho = ") && stderr.contains("stability"),
+        "{stderr}"
+    );
+}

@@ -1,19 +1,20 @@
 //! `polar park --compare`: the steering laws side by side on the manoeuvres of
 //! docs/robot.md, a table and a figure of every path.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use controller_core::simulate::Hold;
 use polar::park::steering::{
-    comparison_table, tune, Actuation, Law, LawGains, Manoeuvre, ManoeuvreRuns, Objective,
-    Perturbation, Robustness, Run, SteeringError, Tuned, VelocityLimits, MANOEUVRES, SUCCESS,
+    comparison_table, robustness_table, tune, Actuation, Case, Law, LawGains, Manoeuvre,
+    ManoeuvreRuns, Objective, Perturbation, Robustness, Run, SteeringError, Tuned, VelocityLimits,
+    MANOEUVRES, SUCCESS,
 };
 use polar::plot::{self, PathPanel};
 use rayon::prelude::*;
 
 /// How `--tune` tunes: the weight of the effort and the iterations per law; with
 /// `robustness`, the seeded runs of each perturbation at the tuned gains.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub(crate) struct Tuning {
     /// w in J = Σ t₁₀⁻³ + w ∫(v² + ω²) dt.
     pub(crate) weight: f64,
@@ -21,6 +22,9 @@ pub(crate) struct Tuning {
     pub(crate) iterations: u64,
     /// Seeded runs per law, manoeuvre and perturbation for `--robustness`.
     pub(crate) robustness: Option<usize>,
+    /// Every law's gains as an earlier run tuned them, and the file they came from: no
+    /// tuning then.
+    pub(crate) given: Option<([LawGains; 7], PathBuf)>,
 }
 
 /// The table of every law on every manoeuvre, unlimited, then within `limits` (both
@@ -84,6 +88,7 @@ pub(crate) fn run(
         weight,
         iterations,
         robustness,
+        given,
     }) = tuning
     {
         let objective = Objective {
@@ -93,14 +98,23 @@ pub(crate) fn run(
             limits,
             hold,
         };
-        let tuned: Vec<Tuned> = Law::ALL
-            .par_iter()
-            .map(|&law| tune(law, &objective, iterations))
-            .collect::<Result<_, _>>()?;
+        let (tuned, how): (Vec<Tuned>, String) = match given {
+            Some((gains, file)) => (
+                (Law::ALL.par_iter().zip(gains))
+                    .map(|(&law, gains)| Tuned::given(law, gains, &objective))
+                    .collect(),
+                format!("gains read from {}", file.display()),
+            ),
+            None => (
+                (Law::ALL.par_iter())
+                    .map(|&law| tune(law, &objective, iterations))
+                    .collect::<Result<_, _>>()?,
+                format!("{iterations} Nelder–Mead iterations at most"),
+            ),
+        };
         println!(
             "\nTuned within {limits}, {horizon} s each, for J = Σ (t to 1e-3 + {weight} \
-             ∫(v² + ω²) dt) over the manoeuvres each law is defined for ({iterations} \
-             Nelder–Mead iterations at most):\n"
+             ∫(v² + ω²) dt) over the manoeuvres each law is defined for ({how}):\n"
         );
         print!("{}", tuned_table(&tuned));
         let gains: [LawGains; 7] = std::array::from_fn(|i| tuned[i].tuned.0);
@@ -149,9 +163,6 @@ pub(crate) fn run(
     Ok(())
 }
 
-/// One law, manoeuvre and perturbation of the study, and its runs.
-type Study = Vec<(Law, Manoeuvre, Perturbation, Robustness)>;
-
 /// Every law at its `gains` on every manoeuvre under every perturbation, `runs` seeds
 /// each, in parallel.
 fn robustness_study(
@@ -159,7 +170,7 @@ fn robustness_study(
     runs: usize,
     horizon: f64,
     limits: VelocityLimits,
-) -> Study {
+) -> Vec<Case> {
     let cases: Vec<(usize, Manoeuvre, Perturbation)> = (0..Law::ALL.len())
         .flat_map(|i| {
             MANOEUVRES
@@ -185,49 +196,47 @@ fn robustness_study(
         .collect()
 }
 
-/// Per law and perturbation, over the four manoeuvres: runs, success rate, median and
-/// 95th-percentile time, median path.
-fn robustness_table(study: &Study) -> String {
-    let mut table = String::from(
-        "| law | perturbation | runs | success | median t [s] | 95th pct t [s] | median path [m] |\n\
-         |---|---|---|---|---|---|---|\n",
-    );
-    for law in Law::ALL {
-        for perturbation in Perturbation::ALL {
-            let cases = study
-                .iter()
-                .filter(|(l, _, p, _)| *l == law && *p == perturbation);
-            let pooled = cases.fold(
-                Robustness {
-                    runs: 0,
-                    times: Vec::new(),
-                    paths: Vec::new(),
-                },
-                |mut all, (.., outcome)| {
-                    all.runs += outcome.runs;
-                    all.times.extend(&outcome.times);
-                    all.paths.extend(&outcome.paths);
-                    all
-                },
-            );
-            let (median, p95) = pooled
-                .time_percentiles()
-                .map_or(("–".to_owned(), "–".to_owned()), |(m, p)| {
-                    (format!("{m:.2}"), format!("{p:.2}"))
-                });
-            let path = pooled
-                .median_path()
-                .map_or("–".to_owned(), |p| format!("{p:.2}"));
-            table += &format!(
-                "| {} | {} | {} | {:.0} % | {median} | {p95} | {path} |\n",
-                law.name(),
-                perturbation.key(),
-                pooled.runs,
-                100.0 * pooled.success_rate()
-            );
+/// Every law's gains from the rows of an earlier run's `--json` at its tuned gains
+/// (`"tuned": true`), by their names; a law without such a row, or whose gains its law
+/// refuses, is an error.
+pub(crate) fn read_tuned_gains(path: &Path) -> Result<[LawGains; 7], String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}: not JSON: {e}", path.display()))?;
+    let rows = json["rows"]
+        .as_array()
+        .ok_or_else(|| format!("{}: no \"rows\" array", path.display()))?;
+    let gains_of = |law: Law| -> Result<LawGains, String> {
+        let row = (rows.iter())
+            .find(|row| row["law"] == law.key() && row["tuned"] == true)
+            .ok_or_else(|| format!("{}: no tuned row of law {}", path.display(), law.key()))?;
+        let named = row["gains"].as_object().ok_or_else(|| {
+            format!(
+                "{}: the tuned gains of {} are not an object",
+                path.display(),
+                law.key()
+            )
+        })?;
+        let mut values = Vec::with_capacity(named.len());
+        for (name, value) in named {
+            let value = value.as_f64().ok_or_else(|| {
+                format!(
+                    "{}: {} gain {name} is not a number",
+                    path.display(),
+                    law.key()
+                )
+            })?;
+            values.push((name.as_str(), value));
         }
-    }
-    table
+        (law.untuned_gains().with_named(values))
+            .map_err(|e| format!("{}: the tuned gains of {}: {e}", path.display(), law.key()))
+    };
+    let gains: Vec<LawGains> = Law::ALL
+        .into_iter()
+        .map(gains_of)
+        .collect::<Result<_, _>>()?;
+    Ok(std::array::from_fn(|i| gains[i]))
 }
 
 /// One row of `--json` for the robustness study.
@@ -254,7 +263,7 @@ fn robustness_row(
         "tuned": true,
         "limits": [limits.v(), limits.omega()],
         "perturbation": perturbation.key(),
-        "runs": outcome.runs,
+        "runs": outcome.runs(),
         "success_rate": outcome.success_rate(),
         "median_time_to_1e-2": percentiles.map(|p| p.0),
         "p95_time_to_1e-2": percentiles.map(|p| p.1),

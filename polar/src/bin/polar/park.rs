@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use controller_core::simulate::Hold;
 use controller_core::Gains;
 use controller_core::Readable;
-use polar::park::steering::{self, Actuation, Law, VelocityLimits, STEP};
+use polar::park::steering::{self, Actuation, Law, VelocityLimits, MAX_STEPS, STEP};
 use polar::park::unicycle::Pose;
 use polar::park::{Manoeuvre, Parking};
 use polar::plot;
@@ -57,6 +57,10 @@ pub(crate) struct Args {
     /// 95th-percentile time, path.
     #[arg(long, requires = "compare")]
     robustness: bool,
+    /// With --tune or --robustness, take every law's tuned gains from FILE, the --json of
+    /// an earlier run, instead of tuning them again.
+    #[arg(long, value_name = "FILE", requires = "compare")]
+    tuned_gains: Option<PathBuf>,
     /// Seeded runs per law, manoeuvre and perturbation for --robustness.
     #[arg(long, value_name = "N", default_value_t = 100)]
     runs: usize,
@@ -90,10 +94,6 @@ const MAX_RUNS: usize = 10_000;
 
 /// The tolerance on the pose error that counts as parked.
 const PARKED: f64 = 1e-3;
-
-/// The most steps a drive may take: 10⁴ s at 1 ms, about 10 s of work; under limits or
-/// a hold every step is kept, half a gigabyte of them.
-const MAX_STEPS: f64 = 1e7;
 
 pub(crate) fn run(args: &Args) -> Result<(), Failure> {
     let horizon = args
@@ -133,10 +133,18 @@ pub(crate) fn run(args: &Args) -> Result<(), Failure> {
                 args.runs
             )));
         }
-        let tuning = (args.tune || args.robustness).then_some(compare::Tuning {
+        let given = match &args.tuned_gains {
+            Some(file) => Some((
+                compare::read_tuned_gains(file).map_err(Failure::Input)?,
+                file.clone(),
+            )),
+            None => None,
+        };
+        let tuning = (args.tune || args.robustness || given.is_some()).then_some(compare::Tuning {
             weight: args.weight,
             iterations: args.iterations,
             robustness: args.robustness.then_some(args.runs),
+            given,
         });
         return Ok(compare::run(
             &args.out,

@@ -21,7 +21,7 @@
 use controller_core::angle::wrap;
 
 use super::{goal_in_goal_frame, SteeringError, SteeringLaw};
-use crate::park::unicycle::{Pose, Velocity};
+use crate::unicycle::{Pose, Velocity};
 
 /// The gains kρ, kα, kβ.
 #[derive(Clone, Copy, Debug, PartialEq)]

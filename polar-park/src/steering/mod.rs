@@ -14,8 +14,8 @@
 //! # Example
 //!
 //! ```
-//! use polar::park::steering::{Law, Manoeuvre};
-//! use polar::park::unicycle::Pose;
+//! use polar_park::steering::{Law, Manoeuvre};
+//! use polar_park::unicycle::Pose;
 //!
 //! let manoeuvre = Manoeuvre {
 //!     from: Pose { x: 3.0, y: 2.0, theta: 0.0 },
@@ -24,12 +24,13 @@
 //! let run = manoeuvre.drive(Law::Aicardi, 30.0)?;
 //! assert!(run.stopped.is_none());
 //! assert!(run.final_error() < 1e-6);
-//! # Ok::<(), polar::park::steering::SteeringError>(())
+//! # Ok::<(), polar_park::steering::SteeringError>(())
 //! ```
 
 mod aicardi;
 mod compare;
 mod drive;
+mod gains;
 mod park_kuipers;
 mod polar;
 mod robustness;
@@ -42,18 +43,21 @@ use std::fmt;
 use controller_core::simulate::{Hold, MeasurementNoise};
 use controller_core::{ConfigError, Control, ControlError, Limits};
 
-use crate::park::unicycle::{Pose, PoseError, Velocity};
+use crate::unicycle::{Pose, PoseError, Velocity};
 
 pub use aicardi::{Aicardi, AicardiGains};
 pub use compare::{
     comparison_table, largest_separation, Law, Manoeuvre, ManoeuvreRuns, MANOEUVRES,
 };
-pub use drive::{drive, Run, Step, STEP};
+pub use drive::{drive, Run, Step, MAX_STEPS, STEP};
+pub use gains::{GainsError, LawGains};
 pub use park_kuipers::{egocentric, ParkKuipers, ParkKuipersGains};
 pub use polar::{ChainedRoute, Direct};
-pub use robustness::{percentile, Perturbation, Robustness, NOISE_PERIOD, SUCCESS};
+pub use robustness::{
+    percentile, robustness_table, Case, Outcome, Perturbation, Robustness, NOISE_PERIOD, SUCCESS,
+};
 pub use textbook::{Textbook, TextbookGains};
-pub use tune::{tune, LawGains, Objective, Tuned, STOPPED};
+pub use tune::{tune, Objective, Tuned, STOPPED};
 pub use vfo::{Vfo, VfoGains};
 
 /// A feedback law for the unicycle towards the goal it was built for.

@@ -25,70 +25,14 @@ use controller_core::simulate::Hold;
 use controller_core::Gains;
 
 use super::{
-    Actuation, AicardiGains, Law, Manoeuvre, ParkKuipersGains, TextbookGains, VelocityLimits,
-    VfoGains, MANOEUVRES,
+    Actuation, AicardiGains, Law, LawGains, Manoeuvre, ParkKuipersGains, TextbookGains,
+    VelocityLimits, VfoGains, MANOEUVRES,
 };
 
 /// What a manoeuvre the law stops on (a control error) costs.
 pub const STOPPED: f64 = 1e6;
 
-/// The gains of one law: what tuning moves.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum LawGains {
-    /// The paper's law, by any route.
-    Polar(Gains),
-    /// Aicardi et al. 1995.
-    Aicardi(AicardiGains),
-    /// The textbook linear law.
-    Textbook(TextbookGains),
-    /// VFO.
-    Vfo(VfoGains),
-    /// Park–Kuipers.
-    ParkKuipers(ParkKuipersGains),
-}
-
 impl LawGains {
-    /// The gains by the names their law gives them.
-    pub fn named(&self) -> Vec<(&'static str, f64)> {
-        match *self {
-            LawGains::Polar(Gains { k1, k2, m, c }) => {
-                vec![("k1", k1), ("k2", k2), ("m", f64::from(m)), ("c", c)]
-            }
-            LawGains::Aicardi(AicardiGains { gamma, h, k }) => {
-                vec![("gamma", gamma), ("h", h), ("k", k)]
-            }
-            LawGains::Textbook(TextbookGains {
-                k_rho,
-                k_alpha,
-                k_beta,
-            }) => vec![("k_rho", k_rho), ("k_alpha", k_alpha), ("k_beta", k_beta)],
-            LawGains::Vfo(VfoGains { k_p, k_a, eta }) => {
-                vec![("k_p", k_p), ("k_a", k_a), ("eta", eta)]
-            }
-            LawGains::ParkKuipers(g) => vec![
-                ("k_phi", g.k_phi),
-                ("k_delta", g.k_delta),
-                ("beta", g.beta),
-                ("lambda", g.lambda),
-                ("v_linear_max", g.v_linear_max),
-                ("v_linear_min", g.v_linear_min),
-                ("v_angular_max", g.v_angular_max),
-                ("slowdown_radius", g.slowdown_radius),
-            ],
-        }
-    }
-
-    /// Whether the gains meet their law's published stability conditions.
-    pub fn stable(&self) -> bool {
-        match self {
-            LawGains::Polar(g) => g.validate().is_ok(),
-            LawGains::Aicardi(g) => g.gamma > 0.0 && g.h > 0.0 && g.k > 0.0,
-            LawGains::Textbook(g) => g.stable(),
-            LawGains::Vfo(g) => g.stable(),
-            LawGains::ParkKuipers(g) => g.stable(),
-        }
-    }
-
     /// The gains of the same law at the unconstrained parameters `p` (see the module's
     /// documentation), with Park–Kuipers' speeds at `limits`.
     pub fn from_params(&self, p: &[f64], limits: &VelocityLimits) -> LawGains {
@@ -250,6 +194,20 @@ pub struct Tuned {
     pub tuned: (LawGains, f64),
     /// How many Nelder–Mead iterations ran.
     pub iterations: u64,
+}
+
+impl Tuned {
+    /// `law` at `gains` found before (an earlier run's tuned gains), with J of both for
+    /// `objective` and no iterations.
+    pub fn given(law: Law, gains: LawGains, objective: &Objective) -> Tuned {
+        let untuned = law.untuned_gains();
+        Tuned {
+            law,
+            untuned: (untuned, objective.cost(law, &untuned)),
+            tuned: (gains, objective.cost(law, &gains)),
+            iterations: 0,
+        }
+    }
 }
 
 /// J over the parameters of one law, for argmin.

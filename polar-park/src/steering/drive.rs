@@ -5,11 +5,15 @@ use controller_core::angle::wrap;
 use controller_core::simulate::NoiseSource;
 
 use super::{command, Actuation, SteeringError, SteeringLaw};
-use crate::park::unicycle::{Pose, Velocity};
+use crate::unicycle::{Pose, Velocity};
 
 /// The integration step, s (under a hold, the longest step up to it that divides the
 /// period).
 pub const STEP: f64 = 1e-3;
+
+/// The most steps a drive may take: 10⁴ s at [`STEP`], about 10 s of work; under limits
+/// or a hold every step is kept, half a gigabyte of them.
+pub const MAX_STEPS: f64 = 1e7;
 
 /// One recorded instant.
 #[derive(Clone, Copy, Debug)]

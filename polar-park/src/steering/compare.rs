@@ -11,7 +11,7 @@ use super::{
     Actuation, Aicardi, AicardiGains, ChainedRoute, Direct, LawGains, ParkKuipers,
     ParkKuipersGains, SteeringError, SteeringLaw, Textbook, TextbookGains, Vfo, VfoGains,
 };
-use crate::park::unicycle::Pose;
+use crate::unicycle::Pose;
 use systems::robots::unicycle::{UnicycleCircle, UnicycleHalfPlane};
 
 /// The laws compared.
@@ -57,6 +57,11 @@ impl Law {
             Law::Vfo => "vfo",
             Law::ParkKuipers => "park-kuipers",
         }
+    }
+
+    /// The law of JSON key `key`, or `None`.
+    pub fn from_key(key: &str) -> Option<Law> {
+        Law::ALL.into_iter().find(|law| law.key() == key)
     }
 
     /// The law's name.
@@ -291,9 +296,18 @@ pub fn largest_separation(a: &Run, b: &Run) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::park::steering::VelocityLimits;
+    use crate::steering::VelocityLimits;
     use approx::assert_relative_eq;
     use controller_core::{ConfigError, ControlError};
+
+    #[test]
+    fn keys_read_back() {
+        for law in Law::ALL {
+            assert_eq!(Law::from_key(law.key()), Some(law));
+        }
+        assert_eq!(Law::from_key("VFO"), None);
+        assert_eq!(Law::from_key(""), None);
+    }
 
     #[test]
     fn every_law_parks_on_the_manoeuvres_it_is_defined_for() {

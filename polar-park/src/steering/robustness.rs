@@ -54,9 +54,29 @@ impl Perturbation {
         }
     }
 
+    /// The perturbation of key `key` (as [`key`](Self::key) writes it; a gain error
+    /// `gain-F` of any positive finite F), or `None`.
+    pub fn from_key(key: &str) -> Option<Perturbation> {
+        match key {
+            "noise" => Some(Perturbation::Noise),
+            "hold" => Some(Perturbation::Hold),
+            "delay" => Some(Perturbation::Delay),
+            _ => {
+                let factor: f64 = key.strip_prefix("gain-")?.parse().ok()?;
+                (factor.is_finite() && factor > 0.0).then_some(Perturbation::Gain(factor))
+            }
+        }
+    }
+
     /// Whether the seed changes the run (a gain error is the same every time).
     pub fn is_random(&self) -> bool {
         !matches!(self, Perturbation::Gain(_))
+    }
+
+    /// The seeds of a study of `runs` runs: 0, 1, …, `runs` − 1, or only 0 for a
+    /// perturbation no seed changes.
+    pub fn seeds(&self, runs: usize) -> std::ops::Range<u64> {
+        0..if self.is_random() { runs as u64 } else { 1 }
     }
 
     /// The loop of the run seeded `seed`, within `limits`.
@@ -105,21 +125,55 @@ impl Perturbation {
     }
 }
 
-/// A law's runs on one manoeuvre under one perturbation.
-#[derive(Clone, Debug, PartialEq)]
+/// One seeded run: its time to stay within [`SUCCESS`], `None` for a failed run, and its
+/// path length (NaN where the law is not defined for the manoeuvre).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    /// The time from which the run stays within [`SUCCESS`] of the goal, if it ends there.
+    pub time: Option<f64>,
+    /// The path's length, m.
+    pub path: f64,
+}
+
+impl Outcome {
+    /// `law` at `gains` on `manoeuvre` under `perturbation`, seeded `seed`, `horizon`
+    /// seconds within `limits`. A law not defined for the manoeuvre fails.
+    pub fn of(
+        law: Law,
+        gains: &LawGains,
+        manoeuvre: &Manoeuvre,
+        perturbation: Perturbation,
+        seed: u64,
+        horizon: f64,
+        limits: VelocityLimits,
+    ) -> Self {
+        let actuation = perturbation.actuation(seed, limits);
+        match manoeuvre.drive_with(law, gains, horizon, &actuation) {
+            Ok(run) => {
+                let ends_there = run.stopped.is_none() && run.final_error() <= SUCCESS;
+                Outcome {
+                    time: run.settling_time(SUCCESS).filter(|_| ends_there),
+                    path: run.path_length(),
+                }
+            }
+            Err(_) => Outcome {
+                time: None,
+                path: f64::NAN,
+            },
+        }
+    }
+}
+
+/// Runs of a law on one manoeuvre (or pooled over several) under one perturbation.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Robustness {
-    /// How many runs (seeds 0, 1, …; one for a gain error, which no seed changes).
-    pub runs: usize,
-    /// The runs' times to stay within [`SUCCESS`], each, or `None` for a failed run.
-    pub times: Vec<Option<f64>>,
-    /// The runs' path lengths, each.
-    pub paths: Vec<f64>,
+    /// Each run's outcome, seeds 0, 1, … (one for a gain error, which no seed changes).
+    pub outcomes: Vec<Outcome>,
 }
 
 impl Robustness {
     /// `law` at `gains` on `manoeuvre` under `perturbation`, `runs` seeds (one for a gain
-    /// error), `horizon` seconds each, within `limits`. A law not defined for the
-    /// manoeuvre fails every run.
+    /// error), `horizon` seconds each, within `limits`.
     pub fn of(
         law: Law,
         gains: &LawGains,
@@ -129,44 +183,91 @@ impl Robustness {
         horizon: f64,
         limits: VelocityLimits,
     ) -> Self {
-        let runs = if perturbation.is_random() { runs } else { 1 };
-        let (mut times, mut paths) = (Vec::with_capacity(runs), Vec::with_capacity(runs));
-        for seed in 0..runs as u64 {
-            let actuation = perturbation.actuation(seed, limits);
-            match manoeuvre.drive_with(law, gains, horizon, &actuation) {
-                Ok(run) => {
-                    let ends_there = run.stopped.is_none() && run.final_error() <= SUCCESS;
-                    times.push(run.settling_time(SUCCESS).filter(|_| ends_there));
-                    paths.push(run.path_length());
-                }
-                Err(_) => {
-                    times.push(None);
-                    paths.push(f64::NAN);
-                }
-            }
-        }
-        Robustness { runs, times, paths }
+        let outcomes = (perturbation.seeds(runs))
+            .map(|seed| Outcome::of(law, gains, manoeuvre, perturbation, seed, horizon, limits))
+            .collect();
+        Robustness { outcomes }
     }
 
-    /// The share of runs that succeeded.
+    /// How many runs.
+    pub fn runs(&self) -> usize {
+        self.outcomes.len()
+    }
+
+    /// The share of runs that succeeded (NaN for no runs).
     pub fn success_rate(&self) -> f64 {
-        self.times.iter().flatten().count() as f64 / self.runs as f64
+        self.successes().count() as f64 / self.runs() as f64
     }
 
     /// The median and the 95th percentile of the successful runs' times.
     pub fn time_percentiles(&self) -> Option<(f64, f64)> {
-        let times: Vec<f64> = self.times.iter().flatten().copied().collect();
+        let times: Vec<f64> = self.successes().filter_map(|o| o.time).collect();
         Some((percentile(&times, 0.5)?, percentile(&times, 0.95)?))
     }
 
     /// The median path length of the successful runs.
     pub fn median_path(&self) -> Option<f64> {
-        let paths: Vec<f64> = (self.times.iter().zip(&self.paths))
-            .filter(|(t, _)| t.is_some())
-            .map(|(_, p)| *p)
-            .collect();
+        let paths: Vec<f64> = self.successes().map(|o| o.path).collect();
         percentile(&paths, 0.5)
     }
+
+    fn successes(&self) -> impl Iterator<Item = &Outcome> {
+        self.outcomes.iter().filter(|o| o.time.is_some())
+    }
+}
+
+impl FromIterator<Outcome> for Robustness {
+    fn from_iter<I: IntoIterator<Item = Outcome>>(outcomes: I) -> Self {
+        Robustness {
+            outcomes: outcomes.into_iter().collect(),
+        }
+    }
+}
+
+/// One law, manoeuvre and perturbation of a study, and its runs.
+pub type Case = (Law, Manoeuvre, Perturbation, Robustness);
+
+/// The study's table, one row per law and perturbation with the runs of every manoeuvre
+/// pooled: runs, success rate, median and 95th-percentile time, median path. The laws
+/// come in [`Law::ALL`]'s order, the perturbations in the study's.
+pub fn robustness_table(study: &[Case]) -> String {
+    let mut table = String::from(
+        "| law | perturbation | runs | success | median t [s] | 95th pct t [s] | median path [m] |\n\
+         |---|---|---|---|---|---|---|\n",
+    );
+    let mut perturbations: Vec<Perturbation> = Vec::new();
+    for (_, _, perturbation, _) in study {
+        if !perturbations.contains(perturbation) {
+            perturbations.push(*perturbation);
+        }
+    }
+    for law in Law::ALL {
+        for &perturbation in &perturbations {
+            let pooled: Robustness = (study.iter())
+                .filter(|(l, _, p, _)| *l == law && *p == perturbation)
+                .flat_map(|(.., outcome)| outcome.outcomes.iter().copied())
+                .collect();
+            if pooled.runs() == 0 {
+                continue;
+            }
+            let (median, p95) = pooled
+                .time_percentiles()
+                .map_or(("–".to_owned(), "–".to_owned()), |(m, p)| {
+                    (format!("{m:.2}"), format!("{p:.2}"))
+                });
+            let path = pooled
+                .median_path()
+                .map_or("–".to_owned(), |p| format!("{p:.2}"));
+            table += &format!(
+                "| {} | {} | {} | {:.0} % | {median} | {p95} | {path} |\n",
+                law.name(),
+                perturbation.key(),
+                pooled.runs(),
+                100.0 * pooled.success_rate()
+            );
+        }
+    }
+    table
 }
 
 /// The `q` quantile of `values` by the nearest rank (the smallest value with at least a
@@ -181,7 +282,7 @@ pub fn percentile(values: &[f64], q: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::park::steering::MANOEUVRES;
+    use crate::steering::MANOEUVRES;
 
     fn limits() -> VelocityLimits {
         VelocityLimits::new(1.0, 1.0).unwrap()
@@ -194,6 +295,79 @@ mod tests {
         assert_eq!(percentile(&values, 0.95), Some(5.0));
         assert_eq!(percentile(&values, 0.2), Some(1.0));
         assert_eq!(percentile(&[], 0.5), None);
+    }
+
+    #[test]
+    fn keys_read_back() {
+        for perturbation in Perturbation::ALL {
+            assert_eq!(
+                Perturbation::from_key(&perturbation.key()),
+                Some(perturbation)
+            );
+        }
+        assert_eq!(
+            Perturbation::from_key("gain-1.25"),
+            Some(Perturbation::Gain(1.25))
+        );
+        for bad in [
+            "", "gain-", "gain-0", "gain--1", "gain-inf", "gain-NaN", "Noise",
+        ] {
+            assert_eq!(Perturbation::from_key(bad), None, "{bad}");
+        }
+    }
+
+    #[test]
+    fn pooled_runs_count_and_rank_only_the_successes() {
+        let outcome = |time, path| Outcome { time, path };
+        let study: Robustness = [
+            outcome(Some(3.0), 5.0),
+            outcome(None, 100.0),
+            outcome(Some(1.0), 4.0),
+            outcome(Some(2.0), 6.0),
+        ]
+        .into_iter()
+        .collect();
+        assert_eq!(study.runs(), 4);
+        assert_eq!(study.success_rate(), 0.75);
+        assert_eq!(study.time_percentiles(), Some((2.0, 3.0)));
+        assert_eq!(study.median_path(), Some(5.0));
+        assert_eq!(Robustness::default().time_percentiles(), None);
+    }
+
+    #[test]
+    fn the_table_pools_the_manoeuvres_of_each_law_and_perturbation() {
+        let outcome = |time| Outcome { time, path: 2.0 };
+        let runs = |times: &[Option<f64>]| times.iter().map(|&t| outcome(t)).collect();
+        let study = vec![
+            (
+                Law::Vfo,
+                MANOEUVRES[0],
+                Perturbation::Hold,
+                runs(&[Some(1.0), None]),
+            ),
+            (
+                Law::Vfo,
+                MANOEUVRES[1],
+                Perturbation::Hold,
+                runs(&[Some(3.0), Some(2.0)]),
+            ),
+            (
+                Law::Aicardi,
+                MANOEUVRES[0],
+                Perturbation::Hold,
+                runs(&[None]),
+            ),
+        ];
+        let table = robustness_table(&study);
+        let rows: Vec<&str> = table.lines().skip(2).collect();
+        // Aicardi comes before VFO in Law::ALL; 3 of VFO's 4 runs succeed, median 2 s
+        assert_eq!(
+            rows,
+            [
+                "| Aicardi et al. 1995 | hold | 1 | 0 % | – | – | – |",
+                "| VFO (Michałek, Kozłowski 2010) | hold | 4 | 75 % | 2.00 | 3.00 | 2.00 |",
+            ]
+        );
     }
 
     #[test]

@@ -22,7 +22,7 @@
 use controller_core::angle::wrap;
 
 use super::{SteeringError, SteeringLaw};
-use crate::park::unicycle::{Pose, Velocity};
+use crate::unicycle::{Pose, Velocity};
 
 /// The VFO parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -12,9 +12,9 @@ use controller_core::angle::wrap;
 use controller_core::simulate::{Coordinates, Trajectory};
 use controller_core::{ConfigError, ControlError, Gains};
 
-use crate::experiments::{Integrator, Simulation};
-use crate::park::steering::Run;
-use crate::park::unicycle::{velocity, Facing, Pose, PoseError, Velocity};
+use crate::steering::Run;
+use crate::unicycle::{velocity, Facing, Pose, PoseError, Velocity};
+use controller_runtime::experiments::{Integrator, Simulation};
 use systems::SystemA;
 
 /// A parking manoeuvre: where from, where to, for how long.

@@ -20,7 +20,7 @@
 use controller_core::angle::wrap;
 
 use super::{SteeringError, SteeringLaw};
-use crate::park::unicycle::{Pose, Velocity};
+use crate::unicycle::{Pose, Velocity};
 
 /// The law's parameters, under Nav2's names.
 #[derive(Clone, Copy, Debug, PartialEq)]

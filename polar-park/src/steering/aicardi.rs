@@ -16,7 +16,7 @@
 use controller_core::angle::wrap;
 
 use super::{goal_in_goal_frame, SteeringError, SteeringLaw};
-use crate::park::unicycle::{Pose, Velocity};
+use crate::unicycle::{Pose, Velocity};
 
 /// The gains γ, h, k of Aicardi et al. (1995), all positive.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,11 +1,11 @@
 //! The paper's law (27), (31) as a steering law, by two routes: System A through the
-//! chained-form map of [`crate::park::unicycle`], and the unicycle declared directly in
+//! chained-form map of [`crate::unicycle`], and the unicycle declared directly in
 //! (θ, x, y) ([`systems::robots::unicycle`]), where u1 = ω and u2 = v.
 
 use controller_core::{Gains, PolarSystem};
 
 use super::{SteeringError, SteeringLaw};
-use crate::park::unicycle::{velocity, Facing, Pose, Velocity};
+use crate::unicycle::{velocity, Facing, Pose, Velocity};
 use systems::SystemA;
 
 /// System A's controller through ξ = (tan θ, x, y), u2 = v cos θ, u1 = ω / cos²θ.
