@@ -14,6 +14,7 @@ mod controller;
 mod errors;
 mod intervals;
 mod linear;
+mod park;
 mod run;
 mod system;
 mod timing;
@@ -38,5 +39,14 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(linear::tune, module)?)?;
     module.add_function(wrap_pyfunction!(timing::time_control_loop, module)?)?;
     module.add_function(wrap_pyfunction!(intervals::enclose, module)?)?;
+    module.add_function(wrap_pyfunction!(park::laws, module)?)?;
+    module.add_function(wrap_pyfunction!(park::perturbations, module)?)?;
+    module.add_function(wrap_pyfunction!(park::manoeuvres, module)?)?;
+    module.add_function(wrap_pyfunction!(park::untuned_gains, module)?)?;
+    module.add_function(wrap_pyfunction!(park::seeds, module)?)?;
+    module.add_function(wrap_pyfunction!(park::outcome, module)?)?;
+    module.add_function(wrap_pyfunction!(park::summary, module)?)?;
+    module.add_function(wrap_pyfunction!(park::table, module)?)?;
+    module.add("_PARK_SUCCESS", polar_park::steering::SUCCESS)?;
     Ok(())
 }

@@ -28,3 +28,14 @@ def test_the_python_guide_runs_as_written(tmp_path):
     assert run.returncode == 0, run.stderr
     assert (tmp_path / "scaled.png").stat().st_size > 10_000
     assert re.search(r"\d+ of 81 starts settle", run.stdout), run.stdout
+
+
+def test_the_packages_docstrings_run_as_written():
+    import doctest
+
+    import polar_controller
+    from polar_controller import park
+
+    for module in (polar_controller, park):
+        result = doctest.testmod(module)
+        assert result.attempted > 0 and result.failed == 0, module.__name__

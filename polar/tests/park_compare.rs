@@ -1,5 +1,7 @@
-//! `polar park --compare --json`: every law's rows, and the Park–Kuipers rows against the
-//! law integrated here afresh from the paper's formulas as Nav2 composes them.
+//! `polar park --compare --json`: every law's rows; the Park–Kuipers rows against the law
+//! integrated here afresh from the paper's formulas as Nav2 composes them, and the
+//! textbook rows against PythonRobotics' `move_to_pose` as it steps, written here from
+//! its published equations.
 
 use std::process::Command;
 
@@ -88,6 +90,64 @@ fn park_kuipers_reference(from: [f64; 3], to: [f64; 3]) -> (f64, f64) {
         }
     }
     (settled.expect("settles within 60 s"), path)
+}
+
+/// PythonRobotics' `move_to_pose` at Siegwart's gains, as it steps: ρ, α = bearing − θ and
+/// β = θd − θ − α (each wrapped), α and β taken from the robot's back when |α| > π/2 and
+/// v then negated, at every step; v = kρ ρ, ω = kα α − kβ β with its positive kβ (1.5,
+/// Siegwart's −1.5); θ advanced first, then x and y along the new θ, at 1 ms.
+/// (The time it first comes within 1e-3 of the pose, the path up to then.) Once ρ is
+/// rounding noise its bearing is too and this law's heading drifts off again; the
+/// comparison's law keeps the direction chosen at the start and stays.
+fn move_to_pose_reference(from: [f64; 3], to: [f64; 3]) -> (f64, f64) {
+    let (k_rho, k_alpha, k_beta) = (3.0, 8.0, 1.5);
+    let wrap = |a: f64| {
+        (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
+    };
+    let dt = 1e-3;
+    let ([mut x, mut y, mut theta], mut path) = (from, 0.0);
+    for step in 0..60_000 {
+        let error = (x - to[0])
+            .abs()
+            .max((y - to[1]).abs())
+            .max(wrap(theta - to[2]).abs());
+        if error <= 1e-3 {
+            return (f64::from(step) * dt, path);
+        }
+        let (dx, dy) = (to[0] - x, to[1] - y);
+        let rho = dx.hypot(dy);
+        let mut alpha = wrap(dy.atan2(dx) - theta);
+        let mut v = k_rho * rho;
+        if alpha.abs() > std::f64::consts::FRAC_PI_2 {
+            alpha = wrap((-dy).atan2(-dx) - theta);
+            v = -v;
+        }
+        let beta = wrap(to[2] - theta - alpha);
+        theta += (k_alpha * alpha - k_beta * beta) * dt;
+        let (nx, ny) = (x + v * theta.cos() * dt, y + v * theta.sin() * dt);
+        path += (nx - x).hypot(ny - y);
+        (x, y) = (nx, ny);
+    }
+    panic!("move_to_pose from {from:?} to {to:?} not within 1e-3 in 60 s");
+}
+
+#[test]
+fn textbook_rows_are_pythonrobotics_move_to_pose() {
+    let rows = rows("textbook");
+    let textbook: Vec<&Value> = (rows.iter())
+        .filter(|r| r["law"] == "textbook" && r["limits"].is_null() && r["tuned"] == false)
+        .collect();
+    assert_eq!(textbook.len(), 4);
+    for row in textbook {
+        let pose = |key: &str| -> [f64; 3] { serde_json::from_value(row[key].clone()).unwrap() };
+        let (time, path) = move_to_pose_reference(pose("from"), pose("to"));
+        assert_relative_eq!(
+            row["time_to_1e-3"].as_f64().unwrap(),
+            time,
+            max_relative = 0.01
+        );
+        assert_relative_eq!(row["path"].as_f64().unwrap(), path, max_relative = 0.01);
+    }
 }
 
 #[test]

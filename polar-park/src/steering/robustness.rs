@@ -259,7 +259,7 @@ pub fn robustness_table(study: &[Case]) -> String {
                 .median_path()
                 .map_or("–".to_owned(), |p| format!("{p:.2}"));
             table += &format!(
-                "| {} | {} | {} | {:.0} % | {median} | {p95} | {path} |\n",
+                "| {} | {} | {} | {:.1} % | {median} | {p95} | {path} |\n",
                 law.name(),
                 perturbation.key(),
                 pooled.runs(),
@@ -364,8 +364,8 @@ mod tests {
         assert_eq!(
             rows,
             [
-                "| Aicardi et al. 1995 | hold | 1 | 0 % | – | – | – |",
-                "| VFO (Michałek, Kozłowski 2010) | hold | 4 | 75 % | 2.00 | 3.00 | 2.00 |",
+                "| Aicardi et al. 1995 | hold | 1 | 0.0 % | – | – | – |",
+                "| VFO (Michałek, Kozłowski 2010) | hold | 4 | 75.0 % | 2.00 | 3.00 | 2.00 |",
             ]
         );
     }
