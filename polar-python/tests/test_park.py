@@ -133,3 +133,13 @@ def test_the_dask_study_equals_the_rust_programs(polar_program, tmp_path, capsys
     assert len(python_rows) == len(rust_rows) == 7 * 4 * 5
     for ours, theirs in zip(python_rows, rust_rows):
         assert ours == theirs
+
+
+def test_nav2s_minimum_speed_keeps_park_kuipers_from_settling():
+    """docs/robot.md: at v_linear_min 0 the law parks every manoeuvre to 0.01; at Nav2's
+    default 0.1 m/s it reaches the goal's position and spins there, parking none."""
+    for start, goal in park.MANOEUVRES:
+        law_alone = park.outcome("park-kuipers", start, goal, "gain-1.0")
+        with_minimum = park.outcome("park-kuipers", start, goal, "gain-1.0", gains={"v_linear_min": 0.1})
+        assert law_alone.time is not None and law_alone.time < 40.0
+        assert with_minimum.time is None
