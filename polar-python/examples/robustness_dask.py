@@ -63,7 +63,7 @@ def main(argv=None):
             cluster.close()
     print(park.table(cases), end="")
     if args.json:
-        args.json.write_text(json.dumps({"rows": park.rows(cases, gains)}, indent=2))
+        args.json.write_text(json.dumps({"rows": park.rows(cases)}, indent=2, allow_nan=False))
         print(f"{args.json} written")
     return cases
 

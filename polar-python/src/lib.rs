@@ -44,6 +44,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(park::manoeuvres, module)?)?;
     module.add_function(wrap_pyfunction!(park::untuned_gains, module)?)?;
     module.add_function(wrap_pyfunction!(park::seeds, module)?)?;
+    module.add_function(wrap_pyfunction!(park::perturbation_key, module)?)?;
     module.add_function(wrap_pyfunction!(park::outcome, module)?)?;
     module.add_function(wrap_pyfunction!(park::summary, module)?)?;
     module.add_function(wrap_pyfunction!(park::table, module)?)?;

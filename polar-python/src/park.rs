@@ -5,7 +5,7 @@
 use controller_core::Readable;
 use polar_park::steering::{
     robustness_table, Case, Law, LawGains, Manoeuvre, Outcome, Perturbation, Robustness,
-    VelocityLimits, MANOEUVRES, MAX_STEPS, STEP,
+    VelocityLimits, MANOEUVRES, MAX_RUNS, MAX_STEPS, STEP,
 };
 use polar_park::unicycle::Pose;
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -57,14 +57,26 @@ pub(crate) fn untuned_gains<'py>(
     Ok(dict)
 }
 
+/// The perturbation's key as the study writes it (`gain-1.0` is `gain-1`).
+#[pyfunction]
+#[pyo3(name = "_park_perturbation_key")]
+pub(crate) fn perturbation_key(perturbation: &Bound<'_, PyAny>) -> PyResult<String> {
+    Ok(perturbation_of(perturbation)?.key())
+}
+
 /// The seeds of a study of `runs` runs under `perturbation`: 0 … runs − 1, or 0 alone for
 /// a gain error, which no seed changes.
 #[pyfunction]
 #[pyo3(name = "_park_seeds")]
 pub(crate) fn seeds(perturbation: &Bound<'_, PyAny>, runs: &Bound<'_, PyAny>) -> PyResult<u64> {
     let perturbation = perturbation_of(perturbation)?;
-    let runs = args::seed(Some(runs), "runs")?.unwrap_or(0);
-    Ok(perturbation.seeds(runs as usize).end)
+    let runs = whole(runs, "runs")?;
+    match usize::try_from(runs) {
+        Ok(runs @ 1..=MAX_RUNS) => Ok(perturbation.seeds(runs).end),
+        _ => Err(PyValueError::new_err(format!(
+            "runs must be from 1 to {MAX_RUNS}, got {runs}"
+        ))),
+    }
 }
 
 /// One seeded run: `law` at `gains` (its untuned gains, with the ones given replaced)
@@ -86,14 +98,14 @@ pub(crate) fn outcome(
     gains: Option<&Bound<'_, PyAny>>,
     horizon: &Bound<'_, PyAny>,
     limits: &Bound<'_, PyAny>,
-) -> PyResult<(Option<f64>, f64)> {
+) -> PyResult<(Option<f64>, Option<f64>)> {
     let law = law_of(law)?;
     let manoeuvre = Manoeuvre {
         from: pose(start, "start")?,
         to: pose(goal, "goal")?,
     };
     let perturbation = perturbation_of(perturbation)?;
-    let seed = args::seed(Some(seed), "seed")?.unwrap_or(0);
+    let seed = whole(seed, "seed")?;
     let gains = named_gains(law, gains)?;
     let horizon = args::real(horizon, "horizon")?;
     if !(horizon.is_finite() && horizon > 0.0 && horizon / STEP <= MAX_STEPS) {
@@ -118,14 +130,9 @@ pub(crate) fn outcome(
 #[pyo3(name = "_park_summary")]
 pub(crate) fn summary<'py>(
     py: Python<'py>,
-    outcomes: Vec<(Option<f64>, f64)>,
+    outcomes: Vec<RunPair>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    if outcomes.is_empty() {
-        return Err(PyValueError::new_err("outcomes must hold at least one run"));
-    }
-    let study: Robustness = (outcomes.into_iter())
-        .map(|(time, path)| Outcome { time, path })
-        .collect();
+    let study = checked(outcomes)?;
     let percentiles = study.time_percentiles();
     let dict = PyDict::new(py);
     dict.set_item("runs", study.runs())?;
@@ -152,13 +159,14 @@ pub(crate) fn table(cases: Vec<Bound<'_, PyAny>>) -> PyResult<String> {
                 to: pose(&goal, "goal")?,
             },
             perturbation_of(&perturbation)?,
-            (outcomes.into_iter())
-                .map(|(time, path)| Outcome { time, path })
-                .collect(),
+            checked(outcomes)?,
         ));
     }
     Ok(robustness_table(&study))
 }
+
+/// One run as Python gives it: (time or None, path or None).
+type RunPair = (Option<f64>, Option<f64>);
 
 /// One case of a study as Python gives it.
 type StudyCase<'py> = (
@@ -166,8 +174,34 @@ type StudyCase<'py> = (
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
-    Vec<(Option<f64>, f64)>,
+    Vec<RunPair>,
 );
+
+/// Runs that can be outcomes: at least one; each time (if any) finite and not negative,
+/// each path (if any) the same, and a success with a path.
+fn checked(outcomes: Vec<RunPair>) -> PyResult<Robustness> {
+    if outcomes.is_empty() {
+        return Err(PyValueError::new_err("outcomes must hold at least one run"));
+    }
+    let length = |value: Option<f64>| value.is_none_or(|v| v.is_finite() && v >= 0.0);
+    let mut study = Robustness::default();
+    for (time, path) in outcomes {
+        if !(length(time) && length(path)) || (time.is_some() && path.is_none()) {
+            return Err(PyValueError::new_err(format!(
+                "outcomes must be (time, path) pairs of finite, non-negative numbers or \
+                 None (a success with a path), got ({time:?}, {path:?})"
+            )));
+        }
+        study.outcomes.push(Outcome { time, path });
+    }
+    Ok(study)
+}
+
+/// A whole number ≥ 0 below 2⁶⁴ that must be given: None is a `TypeError`.
+fn whole(value: &Bound<'_, PyAny>, name: &str) -> PyResult<u64> {
+    args::seed(Some(value), name)?
+        .ok_or_else(|| PyTypeError::new_err(format!("{name} must be an integer, got NoneType")))
+}
 
 /// The law of key `value`.
 fn law_of(value: &Bound<'_, PyAny>) -> PyResult<Law> {

@@ -39,6 +39,20 @@ def test_a_gain_error_has_one_seed_and_noise_as_many_as_asked():
     assert list(park.seeds("noise", 3)) == [0, 1, 2]
 
 
+def test_a_law_not_defined_for_a_manoeuvre_fails_without_a_path():
+    # the goal heading π/2 lies on the edge of the half-plane declaration's Ω = (−π/2, π/2)
+    run = park.outcome("polar-direct", (1.0, 1.0, 0.0), (0.0, 0.0, math.pi / 2), "gain-0.9")
+    assert run == park.Outcome(time=None, path=None)
+
+
+def test_a_study_writes_the_perturbation_as_the_program_does():
+    start, goal = park.MANOEUVRES[1]
+    cases = park.study({}, runs=1, laws=["aicardi"], manoeuvres=[(start, goal)], perturbations=["gain-1.0"])
+    (row,) = park.rows(cases)
+    assert row["perturbation"] == "gain-1"
+    assert row["tuned"] is False and row["gains"] == park.untuned_gains("aicardi")
+
+
 def test_seeded_noise_repeats_and_seeds_differ():
     start, goal = park.MANOEUVRES[0]
     run = lambda seed: park.outcome("aicardi", start, goal, "noise", seed, horizon=5.0)
@@ -77,8 +91,14 @@ def test_the_summary_ranks_the_successes_only():
         (lambda: park.outcome("vfo", (1, 0, 0), (0, 0, 0), "hold", gains={"k1": 2.0}), pc.ConfigError, "no gain `k1`; its gains are k_p, k_a, eta"),
         (lambda: park.outcome("vfo", (1, 0, 0), (0, 0, 0), "hold", gains={"k_a": 0.5}), pc.ConfigError, "stability conditions"),
         (lambda: park.outcome("vfo", (1, 0, 0), (0, 0, 0), "hold", gains=[1.0]), TypeError, "gains must be a dict"),
+        (lambda: park.outcome("vfo", (1, 0, 0), (0, 0, 0), "hold", None), TypeError, "seed must be an integer"),
         (lambda: park.summary([]), ValueError, "at least one run"),
-        (lambda: park.study({}, batch=0), ValueError, "batch must be"),
+        (lambda: park.summary([(math.nan, 1.0)]), ValueError, "outcomes must be"),
+        (lambda: park.summary([(1.0, None)]), ValueError, "a success with a path"),
+        (lambda: park.seeds("noise", 0), ValueError, "runs must be from 1 to 10000, got 0"),
+        (lambda: park.seeds("noise", 10**12), ValueError, "runs must be from 1 to 10000"),
+        (lambda: park.study({}, batch=0), ValueError, "batch must be at least 1"),
+        (lambda: park.study({}, batch=True), TypeError, "batch must be an integer"),
     ],
 )
 def test_bad_arguments_are_named(call, error, message):

@@ -133,6 +133,7 @@ fn move_to_pose_reference(from: [f64; 3], to: [f64; 3]) -> (f64, f64) {
 
 #[test]
 fn textbook_rows_are_pythonrobotics_move_to_pose() {
+    // the bound is 1 %; both agree within 0.2 % (docs/robot.md)
     let rows = rows("textbook");
     let textbook: Vec<&Value> = (rows.iter())
         .filter(|r| r["law"] == "textbook" && r["limits"].is_null() && r["tuned"] == false)
@@ -144,9 +145,9 @@ fn textbook_rows_are_pythonrobotics_move_to_pose() {
         assert_relative_eq!(
             row["time_to_1e-3"].as_f64().unwrap(),
             time,
-            max_relative = 0.01
+            max_relative = 0.002
         );
-        assert_relative_eq!(row["path"].as_f64().unwrap(), path, max_relative = 0.01);
+        assert_relative_eq!(row["path"].as_f64().unwrap(), path, max_relative = 0.002);
     }
 }
 

@@ -87,7 +87,8 @@ impl LawGains {
         let known: Vec<&'static str> = self.named().into_iter().map(|(n, _)| n).collect();
         let slot = match (self, name) {
             (LawGains::Polar(g), "m") => {
-                if value.fract() != 0.0 || !(1.0..=f64::from(u32::MAX)).contains(&value) {
+                let odd = value.rem_euclid(2.0) == 1.0;
+                if !odd || !(1.0..=f64::from(u32::MAX)).contains(&value) {
                     return Err(GainsError::Exponent(value));
                 }
                 // a whole number within u32: the cast is exact
@@ -154,7 +155,7 @@ pub enum GainsError {
         /// Its value.
         value: f64,
     },
-    /// The paper's m that is not a whole number of at least 1.
+    /// The paper's m that is not an odd whole number of at least 1.
     Exponent(f64),
     /// Gains that break their law's stability conditions.
     Unstable(LawGains),
@@ -227,8 +228,13 @@ mod tests {
     fn bad_values_are_refused() {
         let polar = Law::ChainedForm.untuned_gains();
         for m in [2.0, 0.0, 2.5, -1.0] {
-            assert!(polar.with_named([("m", m)]).is_err(), "m = {m}");
+            assert_eq!(
+                polar.with_named([("m", m)]),
+                Err(GainsError::Exponent(m)),
+                "m = {m}"
+            );
         }
+        assert!(polar.with_named([("m", 5.0)]).is_ok());
         assert!(matches!(
             polar.with_named([("k1", f64::NAN)]),
             Err(GainsError::NotFinite { .. })

@@ -54,7 +54,8 @@ pub use gains::{GainsError, LawGains};
 pub use park_kuipers::{egocentric, ParkKuipers, ParkKuipersGains};
 pub use polar::{ChainedRoute, Direct};
 pub use robustness::{
-    percentile, robustness_table, Case, Outcome, Perturbation, Robustness, NOISE_PERIOD, SUCCESS,
+    percentile, robustness_table, Case, Outcome, Perturbation, Robustness, MAX_RUNS, NOISE_PERIOD,
+    SUCCESS,
 };
 pub use textbook::{Textbook, TextbookGains};
 pub use tune::{tune, Objective, Tuned, STOPPED};

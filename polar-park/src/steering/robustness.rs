@@ -21,6 +21,10 @@ pub const SUCCESS: f64 = 0.01;
 /// The sampling period of the noisy measurement, s.
 pub const NOISE_PERIOD: f64 = 0.05;
 
+/// The most seeded runs per law, manoeuvre and perturbation: 7 × 4 × 3 × 10⁴ runs of
+/// 60 s is about an hour of work.
+pub const MAX_RUNS: usize = 10_000;
+
 /// One perturbation of the loop.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Perturbation {
@@ -126,13 +130,14 @@ impl Perturbation {
 }
 
 /// One seeded run: its time to stay within [`SUCCESS`], `None` for a failed run, and its
-/// path length (NaN where the law is not defined for the manoeuvre).
+/// path length, `None` where the law is not defined for the manoeuvre or the run ends in
+/// no number.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome {
     /// The time from which the run stays within [`SUCCESS`] of the goal, if it ends there.
     pub time: Option<f64>,
-    /// The path's length, m.
-    pub path: f64,
+    /// The path's length, m, if the run has one.
+    pub path: Option<f64>,
 }
 
 impl Outcome {
@@ -153,12 +158,13 @@ impl Outcome {
                 let ends_there = run.stopped.is_none() && run.final_error() <= SUCCESS;
                 Outcome {
                     time: run.settling_time(SUCCESS).filter(|_| ends_there),
-                    path: run.path_length(),
+                    // a run that blew up has no length
+                    path: Some(run.path_length()).filter(|p| p.is_finite()),
                 }
             }
             Err(_) => Outcome {
                 time: None,
-                path: f64::NAN,
+                path: None,
             },
         }
     }
@@ -207,7 +213,7 @@ impl Robustness {
 
     /// The median path length of the successful runs.
     pub fn median_path(&self) -> Option<f64> {
-        let paths: Vec<f64> = self.successes().map(|o| o.path).collect();
+        let paths: Vec<f64> = self.successes().filter_map(|o| o.path).collect();
         percentile(&paths, 0.5)
     }
 
@@ -318,7 +324,10 @@ mod tests {
 
     #[test]
     fn pooled_runs_count_and_rank_only_the_successes() {
-        let outcome = |time, path| Outcome { time, path };
+        let outcome = |time, path| Outcome {
+            time,
+            path: Some(path),
+        };
         let study: Robustness = [
             outcome(Some(3.0), 5.0),
             outcome(None, 100.0),
@@ -336,7 +345,10 @@ mod tests {
 
     #[test]
     fn the_table_pools_the_manoeuvres_of_each_law_and_perturbation() {
-        let outcome = |time| Outcome { time, path: 2.0 };
+        let outcome = |time| Outcome {
+            time,
+            path: Some(2.0),
+        };
         let runs = |times: &[Option<f64>]| times.iter().map(|&t| outcome(t)).collect();
         let study = vec![
             (

@@ -22,6 +22,7 @@ from ._native import (
     _park_laws,
     _park_manoeuvres,
     _park_outcome,
+    _park_perturbation_key,
     _park_perturbations,
     _park_seeds,
     _park_summary,
@@ -63,8 +64,8 @@ SUCCESS = _PARK_SUCCESS
 
 class Outcome(namedtuple("Outcome", ["time", "path"])):
     """One run: the time from which it stays within :data:`SUCCESS` of the goal (None
-    for a failed run) and its path length in metres (NaN where the law is not defined
-    for the manoeuvre)."""
+    for a failed run) and its path length in metres (None where the law is not defined
+    for the manoeuvre, or the run ends in no number)."""
 
     __slots__ = ()
 
@@ -112,9 +113,12 @@ def summary(outcomes):
     return Summary(**_park_summary([tuple(o) for o in outcomes]))
 
 
-class Case(namedtuple("Case", ["law", "start", "goal", "perturbation", "outcomes"])):
-    """One law on one manoeuvre under one perturbation, and its runs (a list of
-    :class:`Outcome`, seed 0 first)."""
+class Case(
+    namedtuple("Case", ["law", "start", "goal", "perturbation", "gains", "limits", "outcomes"])
+):
+    """One law on one manoeuvre under one perturbation: the gains it ran at (by name;
+    empty for its untuned gains), the limits, and its runs (a list of :class:`Outcome`,
+    seed 0 first)."""
 
     __slots__ = ()
 
@@ -141,17 +145,26 @@ def study(
     batch=25,
 ):
     """Every law in ``laws`` at ``gains[law]`` (a dict by name, as :func:`tuned_gains`
-    reads them; the untuned gains where ``gains`` has no entry) on every manoeuvre under every perturbation, ``runs`` seeds each (one for a
-    gain error), as a list of :class:`Case` in the order of ``polar park --robustness``.
+    reads them; the untuned gains where ``gains`` has no entry) on every manoeuvre under
+    every perturbation, ``runs`` seeds each (from 1 to 10⁴; one for a gain error), as a
+    list of :class:`Case` in the order of ``polar park --robustness``.
 
     ``executor`` runs the tasks, ``batch`` seeds each: anything with ``submit(fn, *args)``
     returning futures with ``result()``, such as a ``concurrent.futures`` executor or a
     ``dask.distributed.Client``; None runs them here, one after another.
     """
-    if not isinstance(batch, int) or batch < 1:
-        raise ValueError(f"batch must be an integer of at least 1, got {batch!r}")
-    gains = gains or {}
-    keys = [(law, m, p) for law in laws for m in manoeuvres for p in perturbations]
+    if isinstance(batch, bool) or not isinstance(batch, int):
+        raise TypeError(f"batch must be an integer, got {type(batch).__name__}")
+    if batch < 1:
+        raise ValueError(f"batch must be at least 1, got {batch}")
+    gains = dict(gains or {})
+    limits = tuple(float(limit) for limit in limits)
+    keys = [
+        (law, (tuple(map(float, start)), tuple(map(float, goal))), _park_perturbation_key(p))
+        for law in laws
+        for start, goal in manoeuvres
+        for p in perturbations
+    ]
     tasks = []
     for law, (start, goal), perturbation in keys:
         every = list(seeds(perturbation, runs))
@@ -166,7 +179,7 @@ def study(
         outcomes = []
         for chunk in chunks:
             outcomes.extend(chunk if executor is None else chunk.result())
-        cases.append(Case(law, tuple(start), tuple(goal), perturbation, outcomes))
+        cases.append(Case(law, start, goal, perturbation, dict(gains.get(law) or {}), limits, outcomes))
     return cases
 
 
@@ -176,21 +189,21 @@ def table(cases):
     return _park_table([(c.law, c.start, c.goal, c.perturbation, [tuple(o) for o in c.outcomes]) for c in cases])
 
 
-def rows(cases, gains=None, limits=(1.0, 1.0)):
+def rows(cases):
     """The study's rows in the schema of ``polar park --robustness --json``, one per
-    case, the gains each law ran at included."""
-    gains = gains or {}
+    case, with the gains each law ran at."""
     result = []
     for case in cases:
         stats = summary(case.outcomes)
+        gains = {**untuned_gains(case.law), **case.gains}
         result.append(
             {
                 "law": case.law,
-                "from": list(case.start),
-                "to": list(case.goal),
-                "gains": {**untuned_gains(case.law), **gains.get(case.law, {})},
-                "tuned": case.law in gains,
-                "limits": list(limits),
+                "from": [float(v) for v in case.start],
+                "to": [float(v) for v in case.goal],
+                "gains": {name: float(value) for name, value in gains.items()},
+                "tuned": bool(case.gains),
+                "limits": [float(v) for v in case.limits],
                 "perturbation": case.perturbation,
                 "runs": stats.runs,
                 "success_rate": stats.success_rate,
@@ -205,10 +218,19 @@ def rows(cases, gains=None, limits=(1.0, 1.0)):
 def tuned_gains(path):
     """Every law's tuned gains from the ``--json`` file of ``polar park --compare
     --tune`` (or ``--robustness``): the gains of its first row with ``"tuned": true``,
-    as ``{law: {name: value}}``."""
+    as ``{law: {name: value}}``. A file with no ``rows``, or no tuned row, raises
+    ``ValueError``; a law without a tuned row is left out (it then runs untuned)."""
     with open(path, encoding="utf-8") as file:
-        found = {}
-        for row in json.load(file)["rows"]:
-            if row.get("tuned") and row["law"] not in found:
-                found[row["law"]] = row["gains"]
+        document = json.load(file)
+    all_rows = document.get("rows") if isinstance(document, dict) else None
+    if not isinstance(all_rows, list):
+        raise ValueError(f"{path}: no \"rows\" array")
+    found = {}
+    for row in all_rows:
+        if isinstance(row, dict) and row.get("tuned") is True and row.get("law") not in found:
+            if not isinstance(row.get("gains"), dict):
+                raise ValueError(f"{path}: the tuned gains of {row.get('law')!r} are not an object")
+            found[row["law"]] = row["gains"]
+    if not found:
+        raise ValueError(f"{path}: no row has \"tuned\": true (write it with polar park --compare --tune --json)")
     return found

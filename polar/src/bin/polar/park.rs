@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use controller_core::simulate::Hold;
 use controller_core::Gains;
 use controller_core::Readable;
-use polar::park::steering::{self, Actuation, Law, VelocityLimits, MAX_STEPS, STEP};
+use polar::park::steering::{self, Actuation, Law, VelocityLimits, MAX_RUNS, MAX_STEPS, STEP};
 use polar::park::unicycle::Pose;
 use polar::park::{Manoeuvre, Parking};
 use polar::plot;
@@ -57,8 +57,9 @@ pub(crate) struct Args {
     /// 95th-percentile time, path.
     #[arg(long, requires = "compare")]
     robustness: bool,
-    /// With --tune or --robustness, take every law's tuned gains from FILE, the --json of
-    /// an earlier run, instead of tuning them again.
+    /// With --compare, take every law's tuned gains from FILE, the --json of an earlier
+    /// --tune or --robustness run, instead of tuning them again (as --tune, without
+    /// its iterations; J and every run use this run's limits and horizon).
     #[arg(long, value_name = "FILE", requires = "compare")]
     tuned_gains: Option<PathBuf>,
     /// Seeded runs per law, manoeuvre and perturbation for --robustness.
@@ -87,10 +88,6 @@ pub(crate) struct Args {
 /// The most Nelder–Mead iterations per law: 7 laws × 1000 × 4 manoeuvres of 60 s is
 /// about ten minutes of work.
 const MAX_ITERATIONS: u64 = 1000;
-
-/// The most seeded runs per law, manoeuvre and perturbation: 7 × 4 × 3 × 10⁴ runs of
-/// 60 s is about an hour of work.
-const MAX_RUNS: usize = 10_000;
 
 /// The tolerance on the pose error that counts as parked.
 const PARKED: f64 = 1e-3;
