@@ -15,6 +15,12 @@ fn local(name: &str) -> Ident {
     Ident::new(name, Span::mixed_site())
 }
 
+/// The derived law as Markdown, as the generated struct's documentation gives it.
+pub(crate) fn law_text(law: &Derivation) -> String {
+    let (_, per_call) = control(law, Measured::State);
+    docs::law_text(law, per_call)
+}
+
 /// The generated items for `law`, named `name`.
 pub(crate) fn items(
     law: &Derivation,

@@ -64,6 +64,19 @@ pub fn export_c(input: TokenStream) -> syn::Result<CExport> {
     Ok(export_c::export(&law, &declaration.name.to_string()))
 }
 
+/// The law derived from the declaration `input`, as Markdown: the fields, h1 (eq. 14),
+/// h2 (eq. 15), the partials of γ, the law (27), (31) and the operation counts, as the
+/// generated struct's documentation prints them.
+///
+/// # Errors
+///
+/// Every error the macro would report.
+pub fn describe(input: TokenStream) -> syn::Result<String> {
+    let declaration: ast::Declaration = syn::parse2(input)?;
+    let law = pipeline::derive_law(&declaration)?;
+    Ok(expand::law_text(&law))
+}
+
 /// The items for a parsed declaration.
 fn expand(declaration: &ast::Declaration) -> syn::Result<TokenStream> {
     let law = pipeline::derive_law(declaration)?;

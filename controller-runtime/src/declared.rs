@@ -37,6 +37,31 @@ pub fn export_c(text: &str, origin: &str) -> Result<controller_codegen::CExport,
     crate::nesting::on_deep_stack(|| read(text, origin, controller_codegen::export_c))
 }
 
+/// The law derived from the declaration in `text`, as Markdown: h1, h2, the partials of
+/// γ and the law (27), (31), with their operation counts, as the generated struct's
+/// documentation prints them.
+///
+/// # Errors
+///
+/// As [`parse`].
+pub fn describe(text: &str, origin: &str) -> Result<String, ReadError> {
+    crate::nesting::on_deep_stack(|| read(text, origin, controller_codegen::describe))
+}
+
+/// The Rust that `polar_controller! { text }` expands to, formatted.
+///
+/// # Errors
+///
+/// As [`parse`].
+pub fn expand_rust(text: &str, origin: &str) -> Result<String, ReadError> {
+    crate::nesting::on_deep_stack(|| {
+        read(text, origin, |tokens| {
+            let items = controller_codegen::try_expand(tokens)?;
+            Ok(prettyplease::unparse(&syn::parse2::<syn::File>(items)?))
+        })
+    })
+}
+
 /// `text` as tokens, given to `stage`; its errors at `origin:line:column`.
 fn read<T>(
     text: &str,

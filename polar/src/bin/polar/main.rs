@@ -12,6 +12,7 @@ mod reproduce;
 mod robots;
 mod sampled;
 mod simulate;
+mod studio;
 mod sweep;
 
 use std::process::ExitCode;
@@ -60,6 +61,10 @@ enum Command {
     /// Export a declaration (or System A or B) as C99: `<name>.h` and `<name>.c`, the
     /// same law from the same schedule as the generated Rust, in double and float.
     Export(export::Args),
+    /// The design studio: one page on this machine to write a declaration and see its
+    /// errors, its derived law, its conditions and its closed loop, move the gains and
+    /// export. It listens on 127.0.0.1 unless --host is given.
+    Studio(studio::Args),
 }
 
 fn main() -> ExitCode {
@@ -73,6 +78,7 @@ fn main() -> ExitCode {
         Command::Park(args) => park::run(&args),
         Command::Robots(args) => robots::run(&args),
         Command::Export(args) => export::run(&args),
+        Command::Studio(args) => studio::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,273 @@
+// The studio's page: re-derives the declaration after each edit, checks it off the
+// request thread (a new edit aborts the old check), re-simulates on every gain, and
+// draws the closed loop as SVG. No library: the page talks to /api/* only.
+"use strict";
+
+const SYSTEM_A = `struct SystemA {
+    state: [xi1, xi2, xi3],
+    g1: [1, 0, 0],
+    g2: [0, 1, xi1],
+    gamma: |alpha, beta| tan(beta) - tan(alpha),
+    omega: (-PI / 2, PI / 2),
+    check: {
+        target: [3, 2, 4],
+        region: [[1..5, 2.5..6, 4.5..8], [1..5, -2..1.5, 0..8]],
+    },
+}
+`;
+
+const $ = (id) => document.getElementById(id);
+const spec = $("spec");
+const inflight = { derive: null, check: null, simulate: null, linearize: null };
+let edits = 0;
+
+/// POSTs `body` to `path`, aborting the previous request of the same `kind`.
+async function post(kind, path, body) {
+  if (inflight[kind]) inflight[kind].abort();
+  const controller = new AbortController();
+  inflight[kind] = controller;
+  const response = await fetch(path, {
+    method: "POST",
+    headers: { "content-type": "application/json" },
+    body: JSON.stringify(body),
+    signal: controller.signal,
+  });
+  let value = null;
+  try { value = await response.json(); } catch (_) { value = { error: `HTTP ${response.status}` }; }
+  return { ok: response.ok, value };
+}
+
+function debounce(f, ms) {
+  let timer = null;
+  return (...args) => { clearTimeout(timer); timer = setTimeout(() => f(...args), ms); };
+}
+
+/// Marks each mistake's token in the backdrop behind the editor.
+function markSpans(errors) {
+  const text = spec.value;
+  const lines = text.split("\n");
+  const offsets = [];
+  let at = 0;
+  for (const line of lines) { offsets.push(at); at += line.length + 1; }
+  const marks = errors
+    .map((e) => {
+      const start = (offsets[e.line - 1] ?? text.length) + e.column - 1;
+      const rest = text.slice(start);
+      const word = rest.match(/^[A-Za-z_0-9.]+/);
+      return [start, start + Math.max(1, word ? word[0].length : 1)];
+    })
+    .sort((a, b) => a[0] - b[0]);
+  const backdrop = $("backdrop");
+  backdrop.textContent = "";
+  let from = 0;
+  for (const [start, end] of marks) {
+    if (start < from) continue;
+    backdrop.append(document.createTextNode(text.slice(from, start)));
+    const mark = document.createElement("mark");
+    mark.textContent = text.slice(start, end) || " ";
+    backdrop.append(mark);
+    from = end;
+  }
+  backdrop.append(document.createTextNode(text.slice(from) + "\n"));
+  backdrop.scrollTop = spec.scrollTop;
+}
+
+function showErrors(errors) {
+  const list = $("errors");
+  list.textContent = "";
+  for (const e of errors) {
+    const item = document.createElement("li");
+    item.dataset.line = e.line;
+    item.dataset.column = e.column;
+    item.textContent = `spec:${e.line}:${e.column}: ${e.message}`;
+    list.append(item);
+  }
+  markSpans(errors);
+}
+
+async function derive() {
+  const edit = ++edits;
+  let answer;
+  try {
+    answer = await post("derive", "/api/derive", { spec: spec.value });
+  } catch (e) {
+    if (e.name !== "AbortError") $("status").textContent = `derive: ${e.message}`;
+    return;
+  }
+  if (edit !== edits) return;
+  if (!answer.ok) {
+    const errors = answer.value.errors ?? [{ line: 1, column: 1, message: answer.value.error }];
+    showErrors(errors);
+    $("law").textContent = "";
+    setChecks([]);
+    return;
+  }
+  showErrors([]);
+  $("law").textContent = answer.value.law;
+  check(edit);
+  simulate();
+}
+
+function setChecks(rows) {
+  const list = $("checks");
+  list.textContent = "";
+  for (const row of rows) {
+    const item = document.createElement("li");
+    item.dataset.tag = row.tag;
+    item.dataset.status = row.status;
+    const tag = document.createElement("span");
+    tag.className = "tag";
+    tag.textContent = row.tag;
+    const statement = document.createElement("span");
+    statement.textContent = row.statement ?? "";
+    const message = document.createElement("span");
+    message.className = "message";
+    const regions = (row.regions ?? []).join(", ");
+    message.textContent = row.status === "running"
+      ? "running…"
+      : `${row.status === "pass" ? "holds" : "fails"}: ${row.message}${regions ? ` (region ${regions})` : ""}`;
+    item.append(tag, statement, message);
+    list.append(item);
+  }
+}
+
+async function check(edit) {
+  const running = [...$("checks").children].map((li) => ({ tag: li.dataset.tag, status: "running" }));
+  setChecks(running.length ? running : [{ tag: "…", status: "running" }]);
+  let answer;
+  try {
+    answer = await post("check", "/api/check", { spec: spec.value });
+  } catch (e) {
+    return; // aborted by a newer edit
+  }
+  if (edit !== edits) return;
+  if (!answer.ok) {
+    setChecks([{ tag: "all", status: "fail", message: `undecided: ${answer.value.error ?? "the declaration does not read"}` }]);
+    return;
+  }
+  setChecks(answer.value.checks);
+}
+
+function number(name) {
+  const value = document.querySelector(`[name="${name}"]`).value;
+  return value === "" ? null : Number(value);
+}
+
+function gains() {
+  return { k1: number("k1"), k2: number("k2"), m: Math.round(number("m")), c: number("c") };
+}
+
+async function simulate() {
+  const body = {
+    spec: spec.value,
+    ...gains(),
+    xi0: [number("xi0_1"), number("xi0_2"), number("xi0_3")],
+    horizon: number("horizon"),
+    hybrid: number("threshold") || null,
+  };
+  let answer;
+  try {
+    answer = await post("simulate", "/api/simulate", body);
+  } catch (e) {
+    return;
+  }
+  if (!answer.ok) {
+    $("run-error").textContent = answer.value.error ?? (answer.value.errors ?? []).map((e) => e.message).join("; ");
+    $("final-norm").textContent = "–";
+    $("plot").textContent = "";
+    return;
+  }
+  const run = answer.value;
+  $("run-error").textContent = run.stopped ? `stopped: ${run.stopped}` : "";
+  $("final-norm").textContent = run.final_norm === null ? "–" : run.final_norm.toExponential(4);
+  draw(run);
+  linearize();
+}
+
+async function linearize(want) {
+  let answer;
+  try {
+    answer = await post("linearize", "/api/linearize", { ...gains(), ...(want ?? {}) });
+  } catch (e) {
+    return;
+  }
+  if (!answer.ok) { $("omega0").textContent = "–"; $("zeta").textContent = answer.value.error; return; }
+  $("omega0").textContent = answer.value.omega0.toFixed(4);
+  $("zeta").textContent = answer.value.zeta.toFixed(4);
+  const tuned = answer.value.gains;
+  if (tuned) {
+    for (const name of ["k1", "k2", "c"]) document.querySelector(`[name="${name}"]`).value = tuned[name].toPrecision(6);
+    simulate();
+  }
+}
+
+const SVG = "http://www.w3.org/2000/svg";
+function element(name, attributes, text) {
+  const node = document.createElementNS(SVG, name);
+  for (const [key, value] of Object.entries(attributes)) node.setAttribute(key, value);
+  if (text !== undefined) node.textContent = text;
+  return node;
+}
+
+/// One panel: the `series` (arrays over `t`) in [top, top + height), a log scale if asked.
+function panel(svg, t, series, top, height, title, log) {
+  const width = 600, left = 50, right = 10;
+  const value = (v) => (log ? Math.log10(Math.max(v, 1e-300)) : v);
+  const all = series.flatMap((s) => s.values.map(value)).filter(Number.isFinite);
+  let lo = Math.min(...all), hi = Math.max(...all);
+  if (!(hi > lo)) { lo -= 1; hi += 1; }
+  const t0 = t[0], t1 = t[t.length - 1] || 1;
+  const x = (v) => left + ((v - t0) / (t1 - t0 || 1)) * (width - left - right);
+  const y = (v) => top + height - ((value(v) - lo) / (hi - lo)) * height;
+  svg.append(element("rect", { x: left, y: top, width: width - left - right, height, fill: "none", stroke: "#ccc" }));
+  svg.append(element("text", { x: left + 4, y: top + 12, "font-size": 11 }, title));
+  svg.append(element("text", { x: 2, y: top + 10, "font-size": 9 }, log ? `1e${hi.toFixed(0)}` : hi.toPrecision(3)));
+  svg.append(element("text", { x: 2, y: top + height, "font-size": 9 }, log ? `1e${lo.toFixed(0)}` : lo.toPrecision(3)));
+  for (const s of series) {
+    const points = t.map((ti, i) => `${x(ti).toFixed(1)},${y(s.values[i]).toFixed(1)}`).join(" ");
+    svg.append(element("polyline", { points, fill: "none", stroke: s.color, "stroke-width": 1.2 }));
+  }
+}
+
+function draw(run) {
+  const svg = element("svg", { viewBox: "0 0 600 420", role: "img" });
+  const colors = ["#1f77b4", "#d62728", "#2ca02c"];
+  const xi = [0, 1, 2].map((i) => ({ values: run.xi.map((row) => row[i]), color: colors[i] }));
+  const u = [0, 1].map((i) => ({ values: run.u.map((row) => row[i]), color: colors[i] }));
+  panel(svg, run.t, xi, 10, 120, "ξ1, ξ2, ξ3", false);
+  panel(svg, run.t, u, 145, 120, "u1, u2", false);
+  panel(svg, run.t, [{ values: run.norm, color: "#444" }], 280, 120, "‖x‖ (log)", true);
+  svg.append(element("text", { x: 300, y: 415, "font-size": 10 }, `t [s], 0 … ${run.t[run.t.length - 1]}`));
+  $("plot").replaceChildren(svg);
+}
+
+async function exportAs(kind) {
+  let answer;
+  try {
+    answer = await post("export", "/api/export", { spec: spec.value, kind });
+  } catch (e) {
+    return;
+  }
+  if (!answer.ok) { $("exported").textContent = answer.value.error ?? "the declaration does not read"; return; }
+  $("exported").textContent = answer.value.files.map((f) => `// ${f.name}\n${f.text}`).join("\n");
+  for (const file of answer.value.files) {
+    const link = document.createElement("a");
+    link.href = URL.createObjectURL(new Blob([file.text], { type: "text/plain" }));
+    link.download = file.name;
+    link.textContent = `download ${file.name}`;
+    $("exported").prepend(link, document.createTextNode("\n"));
+  }
+}
+
+spec.value = SYSTEM_A;
+spec.addEventListener("input", debounce(derive, 120));
+spec.addEventListener("scroll", () => { $("backdrop").scrollTop = spec.scrollTop; });
+$("run").addEventListener("input", debounce(simulate, 30));
+$("tune").addEventListener("submit", (event) => {
+  event.preventDefault();
+  linearize({ omega0: number("want_omega0"), zeta: number("want_zeta") });
+});
+for (const button of document.querySelectorAll("#export button")) {
+  button.addEventListener("click", () => exportAs(button.dataset.kind));
+}
+derive();
