@@ -262,7 +262,8 @@ async function exportAs(kind) {
 spec.value = SYSTEM_A;
 spec.addEventListener("input", debounce(derive, 120));
 spec.addEventListener("scroll", () => { $("backdrop").scrollTop = spec.scrollTop; });
-$("run").addEventListener("input", debounce(simulate, 30));
+// no debounce: a newer run aborts the one in flight
+$("run").addEventListener("input", () => simulate());
 $("tune").addEventListener("submit", (event) => {
   event.preventDefault();
   linearize({ omega0: number("want_omega0"), zeta: number("want_zeta") });

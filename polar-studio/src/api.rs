@@ -25,8 +25,8 @@ use serde_json::{json, Value};
 /// Where errors say the text came from.
 const ORIGIN: &str = "spec";
 
-/// The most points of a drawn series.
-const POINTS: usize = 1500;
+/// The most points of a drawn series: a panel is 600 pixels wide.
+const POINTS: usize = 600;
 
 /// A request that carries a declaration.
 #[derive(Deserialize)]
@@ -46,7 +46,8 @@ pub struct Mistake {
     pub message: String,
 }
 
-/// An answer of the API: 200 with the value, or 422 with the mistakes or the reason.
+/// An answer of the API: 200 with the value, 422 with the mistakes or the reason, or
+/// 500 when the work itself failed.
 pub enum Answer {
     /// The work was done.
     Done(Value),
@@ -54,6 +55,8 @@ pub enum Answer {
     Mistakes(Vec<Mistake>),
     /// The request cannot be answered, and why.
     Refused(String),
+    /// The work panicked: a fault of the studio, not of the request.
+    Failed,
 }
 
 impl IntoResponse for Answer {
@@ -70,15 +73,20 @@ impl IntoResponse for Answer {
                 Json(json!({ "error": reason })),
             )
                 .into_response(),
+            Answer::Failed => (
+                StatusCode::INTERNAL_SERVER_ERROR,
+                Json(json!({ "error": "the studio failed on this request" })),
+            )
+                .into_response(),
         }
     }
 }
 
-/// `work` on tokio's blocking pool; a panic in it is a refusal, not a lost server.
+/// `work` on tokio's blocking pool; a panic in it is a 500, not a lost server.
 async fn off_thread(work: impl FnOnce() -> Answer + Send + 'static) -> Answer {
     tokio::task::spawn_blocking(work)
         .await
-        .unwrap_or_else(|_| Answer::Refused("the work failed unexpectedly".to_owned()))
+        .unwrap_or(Answer::Failed)
 }
 
 /// The mistakes of a declaration that does not read.
@@ -219,11 +227,17 @@ fn run(request: &SimulateRequest) -> Result<Value, Answer> {
         c: request.c,
     };
     let system = Declared::new(law, target, gains).map_err(|e| Answer::Refused(e.to_string()))?;
+    // recorded as often as drawn, never more often than the step
+    let every = (request.horizon / POINTS as f64).max(RunSettings::DEFAULT.dt);
     let settings = RunSettings {
         xi0: request.xi0,
         horizon: request.horizon,
         hybrid: request.hybrid,
-        every: RunSettings::DEFAULT.dt,
+        every: if every.is_finite() {
+            every
+        } else {
+            RunSettings::DEFAULT.every
+        },
         ..RunSettings::DEFAULT
     };
     let simulation = settings

@@ -104,7 +104,7 @@ async fn the_closed_loop_converges_and_moves_with_k1() {
     let (status, paper) = post("/api/simulate", run(3.0)).await;
     assert_eq!(status, StatusCode::OK, "{paper}");
     let t = paper["t"].as_array().unwrap();
-    assert!(t.len() <= 1501 && t.len() > 100);
+    assert!(t.len() <= 602 && t.len() > 100, "{}", t.len());
     assert_relative_eq!(t.last().unwrap().as_f64().unwrap(), 15.0, epsilon = 1e-9);
     // the paper's Sim A1 reaches ‖x‖ < 1e-3 well within 15 s
     let final_norm = paper["final_norm"].as_f64().unwrap();
