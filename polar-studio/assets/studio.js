@@ -18,8 +18,13 @@ const SYSTEM_A = `struct SystemA {
 
 const $ = (id) => document.getElementById(id);
 const spec = $("spec");
-const inflight = { derive: null, check: null, simulate: null, linearize: null };
+const inflight = {};
+/// The edit the page shows: every answer about an older text is dropped.
 let edits = 0;
+/// Every condition's tag and statement, from /api/conditions.
+let conditions = [];
+/// The start last suggested for the declaration, so that a new one moves ξ(0).
+let lastStart = null;
 
 /// POSTs `body` to `path`, aborting the previous request of the same `kind`.
 async function post(kind, path, body) {
@@ -33,7 +38,12 @@ async function post(kind, path, body) {
     signal: controller.signal,
   });
   let value = null;
-  try { value = await response.json(); } catch (_) { value = { error: `HTTP ${response.status}` }; }
+  try {
+    value = await response.json();
+  } catch (e) {
+    if (e.name === "AbortError") throw e;
+    return { ok: false, value: { error: `HTTP ${response.status}` } };
+  }
   return { ok: response.ok, value };
 }
 
@@ -51,7 +61,10 @@ function markSpans(errors) {
   for (const line of lines) { offsets.push(at); at += line.length + 1; }
   const marks = errors
     .map((e) => {
-      const start = (offsets[e.line - 1] ?? text.length) + e.column - 1;
+      // the column counts characters, the string's index UTF-16 units
+      const line = lines[e.line - 1] ?? "";
+      const before = Array.from(line).slice(0, e.column - 1).join("").length;
+      const start = (offsets[e.line - 1] ?? text.length) + before;
       const rest = text.slice(start);
       const word = rest.match(/^[A-Za-z_0-9.]+/);
       return [start, start + Math.max(1, word ? word[0].length : 1)];
@@ -85,8 +98,16 @@ function showErrors(errors) {
   markSpans(errors);
 }
 
+/// Clears the closed loop of a text that no longer derives.
+function clearRun(reason) {
+  if (inflight.simulate) inflight.simulate.abort();
+  $("final-norm").textContent = "–";
+  $("plot").textContent = "";
+  $("run-error").textContent = reason;
+}
+
 async function derive() {
-  const edit = ++edits;
+  const edit = edits;
   let answer;
   try {
     answer = await post("derive", "/api/derive", { spec: spec.value });
@@ -99,11 +120,18 @@ async function derive() {
     const errors = answer.value.errors ?? [{ line: 1, column: 1, message: answer.value.error }];
     showErrors(errors);
     $("law").textContent = "";
-    setChecks([]);
+    if (inflight.check) inflight.check.abort();
+    setChecks(conditions.map((c) => ({ ...c, status: "fail", message: "undecided: the declaration does not read" })));
+    clearRun("the declaration does not read");
     return;
   }
   showErrors([]);
   $("law").textContent = answer.value.law;
+  const start = answer.value.start;
+  if (start && JSON.stringify(start) !== lastStart) {
+    lastStart = JSON.stringify(start);
+    start.forEach((value, i) => { document.querySelector(`[name="xi0_${i + 1}"]`).value = value; });
+  }
   check(edit);
   simulate();
 }
@@ -131,9 +159,12 @@ function setChecks(rows) {
   }
 }
 
+function running() {
+  setChecks(conditions.map((c) => ({ ...c, status: "running" })));
+}
+
 async function check(edit) {
-  const running = [...$("checks").children].map((li) => ({ tag: li.dataset.tag, status: "running" }));
-  setChecks(running.length ? running : [{ tag: "…", status: "running" }]);
+  running();
   let answer;
   try {
     answer = await post("check", "/api/check", { spec: spec.value });
@@ -142,7 +173,8 @@ async function check(edit) {
   }
   if (edit !== edits) return;
   if (!answer.ok) {
-    setChecks([{ tag: "all", status: "fail", message: `undecided: ${answer.value.error ?? "the declaration does not read"}` }]);
+    const why = answer.value.error ?? "the declaration does not read";
+    setChecks(conditions.map((c) => ({ ...c, status: "fail", message: `undecided: ${why}` })));
     return;
   }
   setChecks(answer.value.checks);
@@ -157,7 +189,17 @@ function gains() {
   return { k1: number("k1"), k2: number("k2"), m: Math.round(number("m")), c: number("c") };
 }
 
+/// The names of the run's inputs that do not hold a number.
+function notNumbers(names) {
+  return names.filter((name) => !Number.isFinite(number(name)));
+}
+
 async function simulate() {
+  const missing = notNumbers(["k1", "k2", "m", "c", "xi0_1", "xi0_2", "xi0_3", "horizon"]);
+  if (missing.length) {
+    clearRun(`${missing.join(", ")}: not a number`);
+    return;
+  }
   const body = {
     spec: spec.value,
     ...gains(),
@@ -179,7 +221,8 @@ async function simulate() {
   }
   const run = answer.value;
   $("run-error").textContent = run.stopped ? `stopped: ${run.stopped}` : "";
-  $("final-norm").textContent = run.final_norm === null ? "–" : run.final_norm.toExponential(4);
+  // a plain number, every digit (NaN where the run ends in no number)
+  $("final-norm").textContent = run.final_norm === null ? "NaN" : String(run.final_norm);
   draw(run);
   linearize();
 }
@@ -187,7 +230,7 @@ async function simulate() {
 async function linearize(want) {
   let answer;
   try {
-    answer = await post("linearize", "/api/linearize", { ...gains(), ...(want ?? {}) });
+    answer = await post(want ? "tune" : "linearize", "/api/linearize", { ...gains(), ...(want ?? {}) });
   } catch (e) {
     return;
   }
@@ -260,10 +303,18 @@ async function exportAs(kind) {
 }
 
 spec.value = SYSTEM_A;
-spec.addEventListener("input", debounce(derive, 120));
+const deriveSoon = debounce(derive, 120);
+spec.addEventListener("input", () => {
+  // answers about the text before this edit are stale from now on
+  edits += 1;
+  if (inflight.check) inflight.check.abort();
+  running();
+  deriveSoon();
+});
 spec.addEventListener("scroll", () => { $("backdrop").scrollTop = spec.scrollTop; });
 // no debounce: a newer run aborts the one in flight
 $("run").addEventListener("input", () => simulate());
+$("run").addEventListener("change", () => simulate());
 $("tune").addEventListener("submit", (event) => {
   event.preventDefault();
   linearize({ omega0: number("want_omega0"), zeta: number("want_zeta") });
@@ -271,4 +322,8 @@ $("tune").addEventListener("submit", (event) => {
 for (const button of document.querySelectorAll("#export button")) {
   button.addEventListener("click", () => exportAs(button.dataset.kind));
 }
-derive();
+fetch("/api/conditions")
+  .then((response) => response.json())
+  .then((value) => { conditions = value.conditions; })
+  .catch(() => {})
+  .finally(() => { running(); derive(); });

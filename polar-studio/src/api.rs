@@ -14,6 +14,7 @@
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use axum::Json;
+use controller_core::conditions::Condition;
 use controller_core::linear::{self, Linearization};
 use controller_core::{ControlledSystem, Gains, Readable};
 use controller_runtime::declared::{self, Declared, Interpreter};
@@ -26,7 +27,7 @@ use serde_json::{json, Value};
 const ORIGIN: &str = "spec";
 
 /// The most points of a drawn series: a panel is 600 pixels wide.
-const POINTS: usize = 600;
+pub const POINTS: usize = 600;
 
 /// A request that carries a declaration.
 #[derive(Deserialize)]
@@ -104,18 +105,67 @@ fn mistakes(error: ReadError) -> Vec<Mistake> {
         .collect()
 }
 
-/// `POST /api/derive`.
+/// `GET /api/conditions`: every condition's tag and statement, in the generated tests'
+/// order, for the page to list before the verdicts come.
+pub async fn conditions() -> Json<Value> {
+    let rows: Vec<Value> = (Condition::ALL.iter())
+        .map(|c| json!({ "tag": c.tag(), "test": c.test_name(), "statement": c.statement() }))
+        .collect();
+    Json(json!({ "conditions": rows }))
+}
+
+/// `POST /api/derive`: the law, the `check` target, and a start in the first `check`
+/// region where the law is defined (for the page's ξ(0)).
 pub async fn derive(Json(request): Json<Spec>) -> Answer {
-    off_thread(move || match declared::describe(&request.spec, ORIGIN) {
-        Ok(law) => {
-            let name = declared::parse(&request.spec, ORIGIN)
-                .map(|interpreter| interpreter.name().to_owned())
-                .unwrap_or_default();
-            Answer::Done(json!({ "name": name, "law": law }))
-        }
-        Err(error) => Answer::Mistakes(mistakes(error)),
+    off_thread(move || {
+        let law = match declared::describe(&request.spec, ORIGIN) {
+            Ok(law) => law,
+            Err(error) => return Answer::Mistakes(mistakes(error)),
+        };
+        let interpreter = match declared::parse(&request.spec, ORIGIN) {
+            Ok(interpreter) => interpreter,
+            Err(error) => return Answer::Mistakes(mistakes(error)),
+        };
+        let name = interpreter.name().to_owned();
+        let target = interpreter.check().map(|(target, _)| target);
+        Answer::Done(json!({
+            "name": name,
+            "law": law,
+            "target": target,
+            "start": feasible_start(interpreter),
+        }))
     })
     .await
+}
+
+/// Points per axis of the grid searched for a start.
+const START_GRID: usize = 5;
+
+/// The first point of a grid over the `check` regions (cell centres, region by region)
+/// where a run at the paper's gains can start, if any.
+fn feasible_start(mut law: Interpreter) -> Option<[f64; 3]> {
+    let (target, boxes) = law.check()?;
+    let boxes = boxes.to_vec();
+    law.bind_check_params();
+    let system = Declared::new(law, target, Gains::PAPER).ok()?;
+    let cell =
+        |(lo, hi): (f64, f64), i: usize| lo + (i as f64 + 0.5) / START_GRID as f64 * (hi - lo);
+    boxes.iter().find_map(|ranges| {
+        (0..START_GRID.pow(3)).find_map(|k| {
+            let index = [
+                k / (START_GRID * START_GRID),
+                k / START_GRID % START_GRID,
+                k % START_GRID,
+            ];
+            let xi0 = [0, 1, 2].map(|axis| cell(ranges[axis], index[axis]));
+            let settings = RunSettings {
+                xi0,
+                ..RunSettings::DEFAULT
+            };
+            let simulation = settings.simulation().ok()?;
+            start::check(&system, &simulation).ok().map(|()| xi0)
+        })
+    })
 }
 
 /// `POST /api/check`: every condition, with its tag, its statement, `pass` or `fail`,
@@ -153,7 +203,7 @@ pub async fn check(Json(request): Json<Spec>) -> Answer {
                     })
                 })
                 .collect(),
-            Err(error) => (controller_core::conditions::Condition::ALL.iter())
+            Err(error) => (Condition::ALL.iter())
                 .map(|condition| {
                     json!({
                         "tag": condition.tag(),

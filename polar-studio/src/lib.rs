@@ -39,6 +39,7 @@ pub fn router() -> Router {
     Router::new()
         .route("/", get(assets::index))
         .route("/assets/{name}", get(assets::asset))
+        .route("/api/conditions", get(api::conditions))
         .route("/api/derive", post(api::derive))
         .route("/api/check", post(api::check))
         .route("/api/simulate", post(api::simulate))

@@ -56,6 +56,34 @@ async fn the_derived_law_is_the_papers() {
     assert!(law.contains("h1 = 1 / (1 + xi1^2)"), "{law}");
     assert!(law.contains("h2 = 0"), "{law}");
     assert!(law.contains(" ops ("), "{law}");
+    assert_eq!(answer["target"], json!([3.0, 2.0, 4.0]));
+    // the suggested start lies in the first check region, and a run starts there
+    let start: [f64; 3] = serde_json::from_value(answer["start"].clone()).unwrap();
+    let region = [(1.0, 5.0), (2.5, 6.0), (4.5, 8.0)];
+    assert!(start
+        .iter()
+        .zip(region)
+        .all(|(x, (lo, hi))| (lo..hi).contains(x)));
+    let mut request = run(3.0);
+    request["xi0"] = json!(start);
+    assert_eq!(post("/api/simulate", request).await.0, StatusCode::OK);
+}
+
+#[tokio::test]
+async fn the_conditions_are_listed_by_tag() {
+    let (status, answer) = send(Request::get("/api/conditions").body(Body::empty()).unwrap()).await;
+    assert_eq!(status, StatusCode::OK);
+    let tags: Vec<&str> = (answer["conditions"].as_array().unwrap().iter())
+        .map(|c| c["tag"].as_str().unwrap())
+        .collect();
+    // the same tags, in the same order, as the verdicts of /api/check
+    let checked: Vec<String> = statuses(SYSTEM_A)
+        .await
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect();
+    assert_eq!(tags, checked);
+    assert_eq!(&tags[..5], ["a3", "a4", "a5", "a6", "a7"]);
 }
 
 #[tokio::test]

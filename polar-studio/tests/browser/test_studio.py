@@ -24,6 +24,9 @@ def verdicts(page):
 
 
 def test_a_valid_declaration_passes_every_condition(page):
+    # a failing text first, so that the verdicts read below are the valid text's own
+    write(page, SYSTEM_A.replace("g1: [1, 0, 0]", "g1: [xi1 - 3, 0, 0]"))
+    assert dict(verdicts(page))["a3"] == "fail"
     write(page, SYSTEM_A)
     found = dict(verdicts(page))
     for tag in ["a3", "a4", "a5", "a6", "a7"]:
@@ -49,6 +52,9 @@ def test_a_typo_is_named_in_the_errors(page):
 def test_moving_k1_re_simulates(page):
     write(page, SYSTEM_A)
     page.wait_for_function("() => document.querySelector('[data-testid=final-norm]').innerText !== '–'", timeout=30_000)
+    # ξ(0) is set to a start in the first check region where the law is defined
+    start = [float(page.input_value(f"input[name=xi0_{i}]")) for i in (1, 2, 3)]
+    assert 1 <= start[0] <= 5 and 2.5 <= start[1] <= 6 and 4.5 <= start[2] <= 8, start
     before = page.inner_text("[data-testid=final-norm]")
     assert float(before) < 1e-3
     assert page.locator("[data-testid=plot] svg polyline").count() == 6
@@ -63,12 +69,17 @@ def test_junk_is_survived(page, studio):
     junk = ["", "{" * 5000, "\0" * 50 + SYSTEM_A, "xi1 * " * 3000, SYSTEM_A * 20]
     for text in junk:
         write(page, text)
-        page.wait_for_timeout(150)
+        # each gets its mistakes back
+        page.wait_for_function(
+            "() => document.querySelectorAll('[data-testid=errors] > li').length > 0", timeout=10_000
+        )
     for path in ["../../etc/passwd", "assets/..%2F..%2FCargo.toml", "%00", "api/derive"]:
         try:
             urllib.request.urlopen(studio["url"] + path, timeout=10)
+            code = 200
         except urllib.error.HTTPError as error:
-            assert error.code in (404, 405), (path, error.code)
+            code = error.code
+        assert code in (404, 405), (path, code)
     request = urllib.request.Request(
         studio["url"] + "api/derive",
         data=json.dumps({"spec": "x" * 70_000}).encode(),
