@@ -3,18 +3,6 @@
 // draws the closed loop as SVG. No library: the page talks to /api/* only.
 "use strict";
 
-const SYSTEM_A = `struct SystemA {
-    state: [xi1, xi2, xi3],
-    g1: [1, 0, 0],
-    g2: [0, 1, xi1],
-    gamma: |alpha, beta| tan(beta) - tan(alpha),
-    omega: (-PI / 2, PI / 2),
-    check: {
-        target: [3, 2, 4],
-        region: [[1..5, 2.5..6, 4.5..8], [1..5, -2..1.5, 0..8]],
-    },
-}
-`;
 
 const $ = (id) => document.getElementById(id);
 const spec = $("spec");
@@ -302,7 +290,6 @@ async function exportAs(kind) {
   }
 }
 
-spec.value = SYSTEM_A;
 const deriveSoon = debounce(derive, 120);
 spec.addEventListener("input", () => {
   // answers about the text before this edit are stale from now on
@@ -322,8 +309,10 @@ $("tune").addEventListener("submit", (event) => {
 for (const button of document.querySelectorAll("#export button")) {
   button.addEventListener("click", () => exportAs(button.dataset.kind));
 }
-fetch("/api/conditions")
-  .then((response) => response.json())
-  .then((value) => { conditions = value.conditions; })
+// the conditions' tags, and the declaration the editor opens with (System A)
+Promise.all([
+  fetch("/api/conditions").then((r) => r.json()).then((value) => { conditions = value.conditions; }),
+  fetch("/assets/example.polar").then((r) => r.text()).then((text) => { spec.value = text; }),
+])
   .catch(() => {})
   .finally(() => { running(); derive(); });

@@ -8,8 +8,9 @@ use axum::response::{IntoResponse, Response};
 /// The page.
 const INDEX: &str = include_str!("../assets/index.html");
 
-/// Every asset by name, with its media type.
-const ASSETS: [(&str, &str, &str); 2] = [
+/// Every asset by name, with its media type: the script, the style, and the declaration
+/// the editor opens with (System A, polar/specs/system_a.polar).
+const ASSETS: [(&str, &str, &str); 3] = [
     (
         "studio.js",
         "text/javascript; charset=utf-8",
@@ -19,6 +20,11 @@ const ASSETS: [(&str, &str, &str); 2] = [
         "studio.css",
         "text/css; charset=utf-8",
         include_str!("../assets/studio.css"),
+    ),
+    (
+        "example.polar",
+        "text/plain; charset=utf-8",
+        include_str!("../../polar/specs/system_a.polar"),
     ),
 ];
 

@@ -256,7 +256,11 @@ async fn junk_is_answered_and_the_server_goes_on() {
 async fn the_page_and_its_assets_are_embedded() {
     let (status, _) = send(Request::get("/").body(Body::empty()).unwrap()).await;
     assert_eq!(status, StatusCode::OK);
-    for asset in ["/assets/studio.js", "/assets/studio.css"] {
+    for asset in [
+        "/assets/studio.js",
+        "/assets/studio.css",
+        "/assets/example.polar",
+    ] {
         let response = polar_studio::router()
             .oneshot(Request::get(asset).body(Body::empty()).unwrap())
             .await
