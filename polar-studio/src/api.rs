@@ -14,9 +14,9 @@
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use axum::Json;
-use controller_core::conditions::Condition;
+use controller_core::conditions::{Condition, Region};
 use controller_core::linear::{self, Linearization};
-use controller_core::{ControlledSystem, Gains, Readable};
+use controller_core::{ControlledSystem, Gains};
 use controller_runtime::declared::{self, Declared, Interpreter};
 use controller_runtime::settings::RunSettings;
 use controller_runtime::{start, ReadError};
@@ -179,7 +179,11 @@ pub async fn check(Json(request): Json<Spec>) -> Answer {
         };
         let regions: Vec<String> = law
             .check()
-            .map(|(_, boxes)| boxes.iter().map(region_text).collect())
+            .map(|(_, boxes)| {
+                (boxes.iter())
+                    .map(|r| Region::new(*r).to_string())
+                    .collect()
+            })
             .unwrap_or_default();
         let rows: Vec<Value> = match declared::check(law) {
             Ok(outcomes) => (outcomes.into_iter())
@@ -219,14 +223,6 @@ pub async fn check(Json(request): Json<Spec>) -> Answer {
         Answer::Done(json!({ "checks": rows }))
     })
     .await
-}
-
-/// A `check` region as a declaration writes it.
-fn region_text(ranges: &[(f64, f64); 3]) -> String {
-    let ranges: Vec<String> = (ranges.iter())
-        .map(|(lo, hi)| format!("{}..{}", Readable(*lo), Readable(*hi)))
-        .collect();
-    format!("[{}]", ranges.join(", "))
 }
 
 /// What `POST /api/simulate` takes.

@@ -20,11 +20,19 @@ const LAWS: [&str; 7] = [
 
 /// The rows of one run of the command, its files in a directory named for `test`.
 fn rows(test: &str) -> Vec<Value> {
+    compare_json(test, &[]).1
+}
+
+/// `polar park --compare` with `args` and `--json`, in a directory named for `test`:
+/// what it printed, and every row it wrote.
+fn compare_json(test: &str, args: &[&str]) -> (String, Vec<Value>) {
     let dir = std::env::temp_dir().join(format!("polar-{test}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let json = dir.join("rows.json");
     let output = Command::new(env!("CARGO_BIN_EXE_polar"))
-        .args(["park", "--compare", "--out"])
+        .args(["park", "--compare"])
+        .args(args)
+        .arg("--out")
         .arg(&dir)
         .arg("--json")
         .arg(&json)
@@ -37,7 +45,8 @@ fn rows(test: &str) -> Vec<Value> {
     );
     let value: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     std::fs::remove_dir_all(&dir).unwrap();
-    value["rows"].as_array().unwrap().clone()
+    let stdout = String::from_utf8_lossy(&output.stdout).into_owned();
+    (stdout, value["rows"].as_array().unwrap().clone())
 }
 
 /// The unicycle under Park and Kuipers' law with Nav2's defaults, RK4 at 1 ms for 60 s
@@ -218,44 +227,12 @@ fn park_kuipers_rows_are_the_law_integrated_afresh() {
 
 #[test]
 fn tune_adds_a_row_per_law_and_manoeuvre_at_stable_tuned_gains() {
-    let dir = std::env::temp_dir().join(format!("polar-tune-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let json = dir.join("rows.json");
-    // a short job and two iterations: the wiring, not the optimum
-    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
-        .args([
-            "park",
-            "--compare",
-            "--tune",
-            "--iterations",
-            "2",
-            "--horizon",
-            "5",
-        ])
-        .arg("--out")
-        .arg(&dir)
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .expect("polar runs");
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let (stdout, rows) = compare_json("tune", &["--tune", "--iterations", "2", "--horizon", "5"]);
     assert!(
         stdout.contains("| law | J untuned | J tuned | iterations | tuned gains |"),
         "{stdout}"
     );
-    let value: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    let tuned: Vec<&Value> = value["rows"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|r| r["tuned"] == true)
-        .collect();
+    let tuned: Vec<&Value> = rows.iter().filter(|r| r["tuned"] == true).collect();
     assert_eq!(tuned.len(), 4 * LAWS.len());
     for row in tuned {
         assert_eq!(row["limits"], serde_json::json!([1.0, 1.0]));
@@ -282,40 +259,23 @@ fn tune_adds_a_row_per_law_and_manoeuvre_at_stable_tuned_gains() {
 
 #[test]
 fn robustness_adds_a_row_per_law_manoeuvre_and_perturbation() {
-    let dir = std::env::temp_dir().join(format!("polar-robustness-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let json = dir.join("rows.json");
-    let output = Command::new(env!("CARGO_BIN_EXE_polar"))
-        .args([
-            "park",
-            "--compare",
+    let (stdout, all) = compare_json(
+        "robustness",
+        &[
             "--robustness",
             "--runs",
             "2",
             "--iterations",
             "1",
-        ])
-        .args(["--horizon", "4", "--out"])
-        .arg(&dir)
-        .arg("--json")
-        .arg(&json)
-        .output()
-        .expect("polar runs");
-    let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+            "--horizon",
+            "4",
+        ],
     );
     assert!(
         stdout.contains("| law | perturbation | runs | success |"),
         "{stdout}"
     );
-    let value: Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
-    std::fs::remove_dir_all(&dir).unwrap();
-    let rows: Vec<&Value> = value["rows"]
-        .as_array()
-        .unwrap()
+    let rows: Vec<&Value> = all
         .iter()
         .filter(|r| r.get("perturbation").is_some())
         .collect();

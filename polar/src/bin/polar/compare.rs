@@ -239,6 +239,37 @@ pub(crate) fn read_tuned_gains(path: &Path) -> Result<[LawGains; 7], String> {
     Ok(std::array::from_fn(|i| gains[i]))
 }
 
+/// What every row of `--json` starts with: the law, the manoeuvre, the gains by name,
+/// whether they are tuned, and the limits (null for none).
+fn row_head(
+    manoeuvre: &Manoeuvre,
+    law: Law,
+    gains: &LawGains,
+    limits: Option<VelocityLimits>,
+    tuned: bool,
+) -> serde_json::Map<String, serde_json::Value> {
+    let Manoeuvre { from, to } = manoeuvre;
+    let gains: serde_json::Map<String, serde_json::Value> = gains
+        .named()
+        .into_iter()
+        .map(|(name, value)| (name.to_owned(), value.into()))
+        .collect();
+    serde_json::Map::from_iter([
+        ("law".to_owned(), law.key().into()),
+        (
+            "from".to_owned(),
+            serde_json::json!([from.x, from.y, from.theta]),
+        ),
+        ("to".to_owned(), serde_json::json!([to.x, to.y, to.theta])),
+        ("gains".to_owned(), gains.into()),
+        ("tuned".to_owned(), tuned.into()),
+        (
+            "limits".to_owned(),
+            serde_json::json!(limits.map(|l| [l.v(), l.omega()])),
+        ),
+    ])
+}
+
 /// One row of `--json` for the robustness study.
 fn robustness_row(
     manoeuvre: &Manoeuvre,
@@ -248,27 +279,23 @@ fn robustness_row(
     perturbation: Perturbation,
     outcome: &Robustness,
 ) -> serde_json::Value {
-    let Manoeuvre { from, to } = manoeuvre;
-    let gains: serde_json::Map<String, serde_json::Value> = gains
-        .named()
-        .into_iter()
-        .map(|(name, value)| (name.to_owned(), value.into()))
-        .collect();
+    let mut row = row_head(manoeuvre, law, gains, Some(limits), true);
     let percentiles = outcome.time_percentiles();
-    serde_json::json!({
-        "law": law.key(),
-        "from": [from.x, from.y, from.theta],
-        "to": [to.x, to.y, to.theta],
-        "gains": gains,
-        "tuned": true,
-        "limits": [limits.v(), limits.omega()],
-        "perturbation": perturbation.key(),
-        "runs": outcome.runs(),
-        "success_rate": outcome.success_rate(),
-        "median_time_to_1e-2": percentiles.map(|p| p.0),
-        "p95_time_to_1e-2": percentiles.map(|p| p.1),
-        "path": outcome.median_path(),
-    })
+    row.extend([
+        ("perturbation".to_owned(), perturbation.key().into()),
+        ("runs".to_owned(), outcome.runs().into()),
+        ("success_rate".to_owned(), outcome.success_rate().into()),
+        (
+            "median_time_to_1e-2".to_owned(),
+            percentiles.map(|p| p.0).into(),
+        ),
+        (
+            "p95_time_to_1e-2".to_owned(),
+            percentiles.map(|p| p.1).into(),
+        ),
+        ("path".to_owned(), outcome.median_path().into()),
+    ]);
+    row.into()
 }
 
 /// Each law's J untuned and tuned, and its tuned gains.
@@ -306,20 +333,7 @@ fn json_row(
     limits: Option<VelocityLimits>,
     tuned: bool,
 ) -> serde_json::Value {
-    let Manoeuvre { from, to } = manoeuvre;
-    let gains: serde_json::Map<String, serde_json::Value> = gains
-        .named()
-        .into_iter()
-        .map(|(name, value)| (name.to_owned(), value.into()))
-        .collect();
-    let mut row = serde_json::json!({
-        "law": law.key(),
-        "from": [from.x, from.y, from.theta],
-        "to": [to.x, to.y, to.theta],
-        "gains": gains,
-        "tuned": tuned,
-        "limits": limits.map(|l| [l.v(), l.omega()]),
-    });
+    let mut row = row_head(manoeuvre, law, gains, limits, tuned);
     let measures = match run {
         Ok(run) => {
             let (max_v, max_omega) = run.peak_inputs();
@@ -343,10 +357,10 @@ fn json_row(
             "error": error.to_string(),
         }),
     };
-    if let (Some(row), serde_json::Value::Object(measures)) = (row.as_object_mut(), measures) {
+    if let serde_json::Value::Object(measures) = measures {
         row.extend(measures);
     }
-    row
+    row.into()
 }
 
 /// A manoeuvre's panel: the path of every law defined for it.
